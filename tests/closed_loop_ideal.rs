@@ -78,7 +78,10 @@ fn obstacle_on_path_is_avoided() {
         accel_std: 0.0,
     }];
     s.goal.position = [130.0, 0.0, -100.0];
-    s.simulation.duration = 200.0;
+    // the way round clears the formation's whole width (≈ 58 m to the side)
+    // and the goal lies only 60 m past the obstacle, so the leader returns to
+    // the line at its displacement rate after passing: ≈ 220 s in all
+    s.simulation.duration = 300.0;
     let m = fly(&s, 5, &RunOptions::default(), 1).summary;
     assert_eq!(m.danger_entries, 0, "{m:?}");
     assert!(m.min_danger_margin >= 0.0, "{m:?}");

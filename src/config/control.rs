@@ -85,6 +85,21 @@ pub struct ControlConfig {
     pub detour_clearance: f64,
     /// Length over which a detour is blended in and out, m.
     pub detour_ramp: f64,
+    /// Cost per metre of a lateral way round an obstacle when the leader's
+    /// reference detour is chosen (compared with `detour_vertical_cost`).
+    pub detour_lateral_cost: f64,
+    /// Cost per metre of a vertical way round. The forward sonar's vertical
+    /// aperture is narrow and does not pitch with the hull, so a steep climb
+    /// or dive moves where no vehicle looks.
+    pub detour_vertical_cost: f64,
+    /// Grow each way round by the formation's extent on the obstacle's side
+    /// (from the followers' offsets), so the whole formation clears the zone,
+    /// not only the leader.
+    pub detour_footprint: bool,
+    /// The leader's yaw reference follows the horizontal direction of its
+    /// reference velocity (look where you go) instead of the straight line
+    /// to the goal; followers copy the leader's broadcast attitude.
+    pub heading_along_motion: bool,
     /// Fastest change of the leader's reference displacement, m/s.
     pub detour_rate: f64,
     /// Static safety margin added to every obstacle danger zone, m.
@@ -111,11 +126,16 @@ pub struct ControlConfig {
     /// Weight of asking for velocities beyond the limits (Σ of the squared
     /// excess over the window).
     pub saturation_weight: f64,
-    /// A track's danger zone grows by this speed times the time since it was
-    /// last seen, m/s.
+    /// A track's uncertainty radius (added to its danger zone) grows at this
+    /// speed while it is not seen, m/s: the paper's obstacles move at up to
+    /// 0.3 m/s, so 0.3 bounds how far one can be from its last estimate.
     pub track_inflation_rate: f64,
     /// Cap on that growth, m.
     pub track_inflation_max: f64,
+    /// Tracks are reachable sets: a track not seen where the sonar looked is
+    /// moved and shrunk to what the sonar did not cover (negative
+    /// information), and the leader's detours clear the grown zone too.
+    pub track_reachable_set: bool,
     /// A track not seen for this long is dropped, s …
     pub track_timeout: f64,
     /// ... unless its surface is nearer than this, m.
@@ -161,6 +181,10 @@ impl Default for ControlConfig {
             max_reference_lead: 10.0,
             detour_clearance: 5.0,
             detour_ramp: 60.0,
+            detour_lateral_cost: 1.0,
+            detour_vertical_cost: 4.0,
+            detour_footprint: true,
+            heading_along_motion: true,
             detour_rate: 0.6,
             obstacle_margin: 3.0,
             vehicle_margin: 1.0,
@@ -171,8 +195,9 @@ impl Default for ControlConfig {
             violation_penalty: 1.0e6,
             velocity_limit_scale: [1.0, 0.75, 1.0, 1.0, 1.0],
             saturation_weight: 100.0,
-            track_inflation_rate: 0.1,
-            track_inflation_max: 10.0,
+            track_inflation_rate: 0.3,
+            track_inflation_max: 15.0,
+            track_reachable_set: true,
             track_timeout: 120.0,
             track_drop_distance: 150.0,
             track_max_speed: 1.0,
@@ -237,6 +262,10 @@ impl ControlConfig {
         self.detour_clearance
             .non_negative("controller.detour_clearance")?;
         self.detour_ramp.positive("controller.detour_ramp")?;
+        self.detour_lateral_cost
+            .positive("controller.detour_lateral_cost")?;
+        self.detour_vertical_cost
+            .positive("controller.detour_vertical_cost")?;
         self.detour_rate.positive("controller.detour_rate")?;
         self.obstacle_margin
             .non_negative("controller.obstacle_margin")?;

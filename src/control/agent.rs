@@ -32,6 +32,20 @@ use crate::optim::{Bounds, Limits, Optimizer, Rng};
 use crate::{Error, Result};
 use std::time::{Duration, Instant};
 
+/// With `heading_along_motion`, a leader whose reference stands still looks
+/// towards its reference point once it is further than this, m.
+const HEADING_REF_DISTANCE: f64 = 3.0;
+/// With `heading_along_motion`, a follower further than this from its slot
+/// looks towards the slot instead of copying the leader's heading, m.
+const FOLLOWER_HEADING_DISTANCE: f64 = 10.0;
+
+/// With `heading_along_motion`, a vehicle slower than this (and asked to be)
+/// turns to look at a lost track, m/s ...
+const LOOK_SPEED: f64 = 0.4;
+/// ... whose uncertainty radius exceeds this, m, and whose grown zone is
+/// within the warning distance.
+const LOOK_UNCERTAINTY: f64 = 10.0;
+
 /// One predicted point of a broadcast trajectory.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct TrajectoryPoint {
@@ -172,6 +186,7 @@ pub struct Agent {
     rng: Rng,
     feedback: Feedback,
     tracker: Tracker,
+    sonar: crate::plant::sonar::Sonar,
     problem: Problem,
     time: f64,
     state: Option<VehicleState>,
@@ -265,12 +280,34 @@ impl Agent {
             optimizers.push(make_optimizer(&Bounds::new(lo, hi)?)?);
         }
         let weights = CostWeights::new(&cfg, &scenario.zones);
+        let mut detour = DetourPlanner::with_costs(
+            start,
+            dir,
+            len,
+            cfg.detour_ramp,
+            [cfg.detour_lateral_cost, cfg.detour_vertical_cost],
+            [0.0; 4],
+        );
+        detour.set_fade_slope(cfg.detour_rate / cfg.nominal_speed);
+        if cfg.detour_footprint {
+            let offsets: Vec<[f64; 3]> = scenario
+                .vehicles
+                .iter()
+                .map(|v| {
+                    let o = v.offset;
+                    [o[0] * cy - o[1] * sy, o[0] * sy + o[1] * cy, o[2]]
+                })
+                .collect();
+            let f = detour.footprint_of(&offsets);
+            detour.set_footprint(f);
+        }
         Ok(Agent {
             index,
             leader,
             role: v.role,
             feedback: Feedback::new(&cfg, dt),
             tracker: Tracker::new(&cfg),
+            sonar: crate::plant::sonar::Sonar::new(&scenario.sonar),
             problem: Problem::new(weights, model),
             zones: scenario.zones.clone(),
             model,
@@ -281,7 +318,7 @@ impl Agent {
             path_len: len,
             path_yaw: yaw,
             s_ref: 0.0,
-            detour: DetourPlanner::new(start, dir, len, cfg.detour_ramp),
+            detour,
             detour_obstacles: Vec::with_capacity(16),
             displacement: [0.0; 3],
             optimizers,
@@ -406,7 +443,16 @@ impl Agent {
         self.time = t;
         self.state = Some(state);
         self.feedback.update(state.position(), self.one_step.take());
-        self.tracker.update(t, state.position(), contacts);
+        if self.cfg.track_reachable_set {
+            let view = super::tracker::View {
+                sonar: &self.sonar,
+                psi: state.eta[4],
+            };
+            self.tracker
+                .update_with_view(t, state.position(), Some(view), contacts);
+        } else {
+            self.tracker.update(t, state.position(), contacts);
+        }
         if first && self.role == Role::Leader {
             self.s_ref = self.progress(&state.position());
         }
@@ -549,9 +595,8 @@ impl Agent {
             if dist(c, pos) - tr.radius > reach {
                 continue;
             }
-            let age = (t - tr.last_seen).max(0.0);
-            let margin =
-                cfg.obstacle_margin + (cfg.track_inflation_rate * age).min(cfg.track_inflation_max);
+            let margin = cfg.obstacle_margin
+                + tr.uncertainty_at(t, cfg.track_inflation_rate, cfg.track_inflation_max);
             prob.obstacles.push(ObstacleTerm {
                 center: c,
                 velocity: tr.velocity,
@@ -610,7 +655,16 @@ impl Agent {
                         clear: tr.radius
                             + self.zones.obstacle_danger
                             + cfg.obstacle_margin
-                            + cfg.detour_clearance,
+                            + cfg.detour_clearance
+                            + if cfg.track_reachable_set {
+                                tr.uncertainty_at(
+                                    t,
+                                    cfg.track_inflation_rate,
+                                    cfg.track_inflation_max,
+                                )
+                            } else {
+                                0.0
+                            },
                     });
                 }
                 self.detour.update(s_now, &self.detour_obstacles);
@@ -648,7 +702,17 @@ impl Agent {
                     }
                     prev = disp;
                     prob.ref_vel[j] = [vel[0], vel[1], vel[2], 0.0, 0.0];
-                    prob.ref_att[j] = [0.0, self.path_yaw];
+                    let to_ref = [prob.ref_pos[j][0] - pos[0], prob.ref_pos[j][1] - pos[1]];
+                    let yaw = if !cfg.heading_along_motion {
+                        self.path_yaw
+                    } else if vel[0].hypot(vel[1]) > 0.2 {
+                        vel[1].atan2(vel[0])
+                    } else if to_ref[0].hypot(to_ref[1]) > HEADING_REF_DISTANCE {
+                        to_ref[1].atan2(to_ref[0])
+                    } else {
+                        self.path_yaw
+                    };
+                    prob.ref_att[j] = [0.0, yaw];
                 }
             }
             Role::Follower => match leader_bc {
@@ -668,6 +732,13 @@ impl Agent {
                             lp.rates[1],
                         ];
                         prob.ref_att[j] = lp.attitude;
+                        // far from its slot, a follower looks where it goes
+                        let to_ref = [prob.ref_pos[j][0] - pos[0], prob.ref_pos[j][1] - pos[1]];
+                        if cfg.heading_along_motion
+                            && to_ref[0].hypot(to_ref[1]) > FOLLOWER_HEADING_DISTANCE
+                        {
+                            prob.ref_att[j][1] = to_ref[1].atan2(to_ref[0]);
+                        }
                     }
                 }
                 _ => {
@@ -680,6 +751,33 @@ impl Agent {
                     }
                 }
             },
+        }
+
+        // a slow vehicle turns to look at the nearest track it has lost sight
+        // of, so its uncertainty ball does not grow for ever around it
+        if cfg.heading_along_motion {
+            let own = eta_dot(&state.eta, &state.nu);
+            let ref_speed = prob.ref_vel[0][0].hypot(prob.ref_vel[0][1]);
+            if own[0].hypot(own[1]) < LOOK_SPEED && ref_speed < LOOK_SPEED {
+                let mut nearest: Option<(f64, [f64; 3])> = None;
+                for tr in self.tracker.tracks() {
+                    let u = tr.uncertainty_at(t, cfg.track_inflation_rate, cfg.track_inflation_max);
+                    if u < LOOK_UNCERTAINTY {
+                        continue;
+                    }
+                    let c = tr.predict(t);
+                    let gap = dist(c, pos) - tr.radius - self.zones.obstacle_danger - u;
+                    if gap < self.zones.obstacle_warning && nearest.is_none_or(|(g, _)| gap < g) {
+                        nearest = Some((gap, c));
+                    }
+                }
+                if let Some((_, c)) = nearest {
+                    let yaw = (c[1] - pos[1]).atan2(c[0] - pos[0]);
+                    for j in 0..p {
+                        prob.ref_att[j][1] = yaw;
+                    }
+                }
+            }
         }
 
         // warm start: previous plan shifted by one period

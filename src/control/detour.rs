@@ -7,14 +7,12 @@
 //! leader's reference is displaced around every tracked obstacle whose grown
 //! danger zone (R_l + R_danger + margin + `detour_clearance`) crosses the
 //! line: of the four ways round (down, up, right, left of the line) the one
-//! with the smallest displacement (lateral ones counted [`LATERAL_COST`]
-//! times) that does not lead into another known obstacle is chosen, and kept for that track (hysteresis), and the
-//! displacement is blended in and out over `detour_ramp` metres with a
-//! smoothstep. Vertical ways round keep the horizontal formation intact, so
-//! they win ties.
-
-/// Cost factor of a lateral displacement relative to a vertical one.
-pub const LATERAL_COST: f64 = 1.5;
+//! with the smallest weighted displacement (`detour_lateral_cost`,
+//! `detour_vertical_cost` per metre; each way grown by the formation's extent
+//! on the obstacle's side when `detour_footprint` is on) that does not lead
+//! into another known obstacle is chosen, and kept for that track
+//! (hysteresis), and the displacement is blended in and out over
+//! `detour_ramp` metres with a smoothstep.
 
 /// One displacement of the reference.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,6 +47,9 @@ pub struct DetourPlanner {
     vert: [f64; 3],
     ramp: f64,
     length: f64,
+    costs: [f64; 2],
+    footprint: [f64; 4],
+    fade_slope: f64,
     choices: Vec<(u32, usize)>,
     detours: Vec<Detour>,
 }
@@ -58,6 +59,22 @@ impl DetourPlanner {
     /// blending over `ramp` m. Within half a ramp of the line's end every
     /// detour fades out, so the reference always ends at the goal.
     pub fn new(start: [f64; 3], dir: [f64; 3], length: f64, ramp: f64) -> Self {
+        Self::with_costs(start, dir, length, ramp, [1.5, 1.0], [0.0; 4])
+    }
+
+    /// As [`DetourPlanner::new`], with the cost per metre of a lateral and a
+    /// vertical way round (`costs`), and the formation's extent about the
+    /// leader (`footprint`: towards +lateral, −lateral, up, down, m): a way
+    /// round that passes the obstacle on one side is grown by the extent of
+    /// the formation on that side.
+    pub fn with_costs(
+        start: [f64; 3],
+        dir: [f64; 3],
+        length: f64,
+        ramp: f64,
+        costs: [f64; 2],
+        footprint: [f64; 4],
+    ) -> Self {
         let h = (dir[0] * dir[0] + dir[1] * dir[1]).sqrt();
         let lat = if h > 1e-9 {
             [-dir[1] / h, dir[0] / h, 0.0]
@@ -77,9 +94,42 @@ impl DetourPlanner {
             vert: [c[0] / n, c[1] / n, c[2] / n],
             ramp: ramp.max(1e-6),
             length,
+            costs,
+            footprint: footprint.map(|v| v.max(0.0)),
+            fade_slope: f64::INFINITY,
             choices: Vec::with_capacity(16),
             detours: Vec::with_capacity(16),
         }
+    }
+
+    /// The formation's extent about the leader from the followers' earth-frame
+    /// offsets: (towards +lateral, −lateral, up, down), each ≥ 0, m.
+    pub fn footprint_of(&self, offsets: &[[f64; 3]]) -> [f64; 4] {
+        let mut f = [0.0f64; 4];
+        for o in offsets {
+            let a = dot(*o, self.lat);
+            let b = dot(*o, self.vert);
+            f[0] = f[0].max(a);
+            f[1] = f[1].max(-a);
+            f[2] = f[2].max(b);
+            f[3] = f[3].max(-b);
+        }
+        f
+    }
+
+    /// Set the formation's extent used to grow each way round (see
+    /// [`DetourPlanner::with_costs`]).
+    pub fn set_footprint(&mut self, footprint: [f64; 4]) {
+        self.footprint = footprint.map(|v| v.max(0.0));
+    }
+
+    /// The steepest return to the line the leader can follow, as lateral
+    /// metres per metre along it (its displacement rate over its nominal
+    /// speed): near the goal the detours fade out over
+    /// max(ramp/2, largest displacement / slope), so the reference does not
+    /// reach the goal still displaced. ∞ (the default) fades over ramp/2.
+    pub fn set_fade_slope(&mut self, slope: f64) {
+        self.fade_slope = if slope > 0.0 { slope } else { f64::INFINITY };
     }
 
     /// The current detours.
@@ -100,10 +150,20 @@ impl DetourPlanner {
             if a * a + b * b >= rq * rq || s_c < s_now - rq - self.ramp {
                 continue;
             }
-            let dl = (rq * rq - b * b).max(0.0).sqrt();
-            let dv = (rq * rq - a * a).max(0.0).sqrt();
+            // the formation's part on the obstacle's side must clear it too:
+            // passing below, the vehicles above the leader are nearest
+            let [fl, fr, fu, fd] = self.footprint;
+            let dv_lo = ((rq + fu).powi(2) - a * a).max(0.0).sqrt();
+            let dv_hi = ((rq + fd).powi(2) - a * a).max(0.0).sqrt();
+            let dl_lo = ((rq + fl).powi(2) - b * b).max(0.0).sqrt();
+            let dl_hi = ((rq + fr).powi(2) - b * b).max(0.0).sqrt();
             // down, up, right, left
-            let cands = [(0.0, b - dv), (0.0, b + dv), (a - dl, 0.0), (a + dl, 0.0)];
+            let cands = [
+                (0.0, b - dv_lo),
+                (0.0, b + dv_hi),
+                (a - dl_lo, 0.0),
+                (a + dl_hi, 0.0),
+            ];
             let prev = self
                 .choices
                 .iter()
@@ -113,7 +173,7 @@ impl DetourPlanner {
             for (k, (pa, pb)) in cands.iter().enumerate() {
                 // lateral ways round cost more: they break the formation's
                 // horizontal shape, a vertical one moves it as a whole
-                let mut score = pb.abs() + LATERAL_COST * pa.abs();
+                let mut score = self.costs[1] * pb.abs() + self.costs[0] * pa.abs();
                 let x = [
                     self.start[0] + self.dir[0] * s_c + self.lat[0] * pa + self.vert[0] * pb,
                     self.start[1] + self.dir[1] * s_c + self.lat[1] * pa + self.vert[1] * pb,
@@ -158,7 +218,13 @@ impl DetourPlanner {
     /// axis (lateral, vertical) the largest weighted displacement of any
     /// detour, so overlapping detours blend continuously.
     pub fn offset(&self, s: f64) -> [f64; 3] {
-        let g = ((self.length - s) / (0.5 * self.ramp)).clamp(0.0, 1.0);
+        let biggest = self
+            .detours
+            .iter()
+            .map(|d| norm(d.offset))
+            .fold(0.0f64, f64::max);
+        let fade = (0.5 * self.ramp).max(biggest / self.fade_slope);
+        let g = ((self.length - s) / fade).clamp(0.0, 1.0);
         let g = g * g * (3.0 - 2.0 * g);
         let (mut la, mut ve) = (0.0f64, 0.0f64);
         for d in &self.detours {

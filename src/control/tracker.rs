@@ -34,9 +34,21 @@ pub struct Track {
     pub last_seen: f64,
     /// Number of associated contacts.
     pub hits: u32,
+    /// Radius of the region around the predicted centre where the obstacle
+    /// may be, at `uncertainty_time`, m (0 when just seen).
+    pub uncertainty: f64,
+    /// Time of `uncertainty`, s.
+    pub uncertainty_time: f64,
 }
 
 impl Track {
+    /// The uncertainty radius at time `t`: it grows at `rate` m/s (the
+    /// fastest the obstacle may move off its predicted course), capped at
+    /// `max`.
+    pub fn uncertainty_at(&self, t: f64, rate: f64, max: f64) -> f64 {
+        (self.uncertainty + rate * (t - self.uncertainty_time).max(0.0)).min(max)
+    }
+
     /// Predicted centre at time `t`.
     pub fn predict(&self, t: f64) -> [f64; 3] {
         let dt = t - self.time;
@@ -58,8 +70,25 @@ pub struct Tracker {
     max_speed: f64,
     timeout: f64,
     drop_distance: f64,
+    rate: f64,
+    max_uncertainty: f64,
     used: Vec<bool>,
 }
+
+/// What the vehicle's own sonar covers this scan, for negative information:
+/// an obstacle the sonar would have seen at its predicted place, but did
+/// not, is not there.
+#[derive(Debug, Clone, Copy)]
+pub struct View<'a> {
+    /// The sonar's geometry (the same model as the plant's).
+    pub sonar: &'a crate::plant::sonar::Sonar,
+    /// Heading of the vehicle, rad.
+    pub psi: f64,
+}
+
+/// Unit directions (the 26 neighbours of a cube's centre) and radial layers
+/// sampling a ball for the negative-information update.
+const SAMPLE_LAYERS: [f64; 3] = [1.0 / 3.0, 2.0 / 3.0, 1.0];
 
 impl Tracker {
     /// An empty tracker with the settings of `cfg`.
@@ -72,6 +101,8 @@ impl Tracker {
             max_speed: cfg.track_max_speed,
             timeout: cfg.track_timeout,
             drop_distance: cfg.track_drop_distance,
+            rate: cfg.track_inflation_rate,
+            max_uncertainty: cfg.track_inflation_max,
             used: Vec::with_capacity(16),
         }
     }
@@ -86,6 +117,23 @@ impl Tracker {
     /// been seen for `track_timeout` *and* its predicted sphere is more than
     /// `track_drop_distance` away.
     pub fn update(&mut self, t: f64, own: [f64; 3], contacts: &[Observation]) {
+        self.update_with_view(t, own, None, contacts);
+    }
+
+    /// As [`Tracker::update`]; with a `view`, every track not seen this scan
+    /// is also checked against what the sonar covered: the part of its
+    /// uncertainty ball where the obstacle would have been detected is
+    /// removed, and the track's centre and uncertainty become the (sampled)
+    /// ball around what is left, grown by a quarter of the old radius for the
+    /// sampling's gaps. Nothing changes when every sample remains or none
+    /// does.
+    pub fn update_with_view(
+        &mut self,
+        t: f64,
+        own: [f64; 3],
+        view: Option<View<'_>>,
+        contacts: &[Observation],
+    ) {
         let [ga, gb] = self.gains;
         self.used.clear();
         self.used.resize(self.tracks.len(), false);
@@ -134,6 +182,8 @@ impl Tracker {
                     tr.time = t;
                     tr.last_seen = t;
                     tr.hits += 1;
+                    tr.uncertainty = 0.0;
+                    tr.uncertainty_time = t;
                 }
                 None => {
                     self.tracks.push(Track {
@@ -144,9 +194,18 @@ impl Tracker {
                         time: t,
                         last_seen: t,
                         hits: 1,
+                        uncertainty: 0.0,
+                        uncertainty_time: t,
                     });
                     self.next_id += 1;
                     self.used.push(true);
+                }
+            }
+        }
+        if let Some(v) = view {
+            for k in 0..self.tracks.len() {
+                if !self.used[k] {
+                    self.clear_unseen(k, t, own, v);
                 }
             }
         }
@@ -154,6 +213,74 @@ impl Tracker {
         self.tracks.retain(|tr| {
             t - tr.last_seen <= timeout || dist(tr.predict(t), own) - tr.radius <= far
         });
+    }
+}
+
+impl Tracker {
+    fn clear_unseen(&mut self, k: usize, t: f64, own: [f64; 3], v: View<'_>) {
+        let (rate, max) = (self.rate, self.max_uncertainty);
+        let tr = &mut self.tracks[k];
+        let c = tr.predict(t);
+        let u = tr.uncertainty_at(t, rate, max);
+        let seen = |p: [f64; 3]| {
+            let m = crate::plant::sonar::Sonar::heading_frame(own, v.psi, p);
+            v.sonar.sees_sphere(m, tr.radius)
+        };
+        let mut n = 0usize;
+        let mut kept = 0usize;
+        let mut sum = [0.0; 3];
+        let mut pts = [[0.0; 3]; 1 + 26 * SAMPLE_LAYERS.len()];
+        let mut consider = |p: [f64; 3]| {
+            n += 1;
+            if !seen(p) {
+                pts[kept] = p;
+                kept += 1;
+                for d in 0..3 {
+                    sum[d] += p[d];
+                }
+            }
+        };
+        consider(c);
+        if u > 1e-9 {
+            for dx in -1i32..=1 {
+                for dy in -1i32..=1 {
+                    for dz in -1i32..=1 {
+                        if dx == 0 && dy == 0 && dz == 0 {
+                            continue;
+                        }
+                        let d = [dx as f64, dy as f64, dz as f64];
+                        let l = norm(d);
+                        for r in SAMPLE_LAYERS {
+                            consider([
+                                c[0] + u * r * d[0] / l,
+                                c[1] + u * r * d[1] / l,
+                                c[2] + u * r * d[2] / l,
+                            ]);
+                        }
+                    }
+                }
+            }
+        }
+        if kept == 0 || kept == n {
+            return;
+        }
+        let nc = [
+            sum[0] / kept as f64,
+            sum[1] / kept as f64,
+            sum[2] / kept as f64,
+        ];
+        let spread = pts[..kept]
+            .iter()
+            .map(|p| dist(*p, nc))
+            .fold(0.0f64, f64::max);
+        let nu = spread + 0.25 * u;
+        if nu >= u {
+            return;
+        }
+        tr.position = nc;
+        tr.time = t;
+        tr.uncertainty = nu;
+        tr.uncertainty_time = t;
     }
 }
 
