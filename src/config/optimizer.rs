@@ -20,7 +20,8 @@
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698 — Section 4.1 parameters.
 
 use crate::optim::{
-    Algorithm, FwaParams, GwoParams, Limits, LotfwaParams, MlotfwaParams, PsoParams,
+    Algorithm, AmplitudeSchedule, FwaParams, GaussianMutation, GwoParams, Limits, LotfwaParams,
+    MlotfwaParams, PsoParams,
 };
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
@@ -62,6 +63,15 @@ pub struct OptimizerConfig {
     /// MLoTFWA: read z_init / z_fin as percentages of the generation's
     /// explosion sparks instead of counts (false).
     pub gaussian_as_percent: bool,
+    /// MLoTFWA minimum-amplitude schedule: `efwa` or `dynamic`.
+    pub amplitude_schedule: AmplitudeSchedule,
+    /// MLoTFWA Gaussian-spark form: `scale`, `toward_best` or `toward_best_line`.
+    pub gaussian_mutation: GaussianMutation,
+    /// MLoTFWA with the dynamic schedule: largest amplitude as a multiple of
+    /// the core amplitude (`inf`: unbounded).
+    pub amplitude_cap: f64,
+    /// MLoTFWA: add GFWA's guided spark to each firework's explosion (false).
+    pub guided_sparks: bool,
     /// FWA spark-count lower bound a (0.04).
     pub fwa_spark_min_fraction: f64,
     /// FWA spark-count upper bound b (1.0).
@@ -111,6 +121,10 @@ impl Default for OptimizerConfig {
             gaussian_final: m.gaussian_final,
             learning_rate: m.learning_rate,
             gaussian_as_percent: m.gaussian_as_percent,
+            amplitude_schedule: m.amplitude_schedule,
+            gaussian_mutation: m.gaussian_mutation,
+            amplitude_cap: m.amplitude_cap,
+            guided_sparks: m.guided_sparks,
             fwa_spark_min_fraction: f.spark_min_fraction,
             fwa_spark_max_fraction: f.spark_max_fraction,
             fwa_gaussian_sparks: f.gaussian_sparks,
@@ -194,6 +208,10 @@ impl OptimizerConfig {
             gaussian_final: self.gaussian_final,
             learning_rate: self.learning_rate,
             gaussian_as_percent: self.gaussian_as_percent,
+            amplitude_schedule: self.amplitude_schedule,
+            gaussian_mutation: self.gaussian_mutation,
+            amplitude_cap: self.amplitude_cap,
+            guided_sparks: self.guided_sparks,
         }
     }
 

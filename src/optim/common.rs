@@ -68,9 +68,9 @@ pub fn levy(rng: &mut Rng, sigma: f64) -> f64 {
 }
 
 /// `x^{−1/3}` for `x ≥ 0` (`+inf` at 0): a bit-level first guess refined by
-/// three Newton steps `y ← y (4 − x y³) / 3` — plain IEEE arithmetic, so the
+/// two Newton steps `y ← y (4 − x y³) / 3` — plain IEEE arithmetic, so the
 /// same on every machine, and several times faster than a library `cbrt`
-/// (relative error below 1e-8 for normal `x`: far below what a random
+/// (relative error below 1.2e-5 for normal `x`, 2.6e-10 with a third step: far below what a random
 /// step's distribution could show).
 #[inline]
 pub fn inv_cbrt(x: f64) -> f64 {
@@ -86,7 +86,7 @@ pub fn inv_cbrt(x: f64) -> f64 {
         };
     }
     let mut y = f64::from_bits(0x553E_F0FF_289D_D794_u64.wrapping_sub(x.to_bits() / 3));
-    for _ in 0..3 {
+    for _ in 0..2 {
         y *= (4.0 - x * y * y * y) * (1.0 / 3.0);
     }
     y
@@ -536,7 +536,7 @@ mod tests {
         for &x in &[1e-300, 1e-30, 1e-8, 0.001, 0.3, 1.0, 2.0, 27.0, 1e9, 1e200] {
             let want = 1.0 / f64::cbrt(x);
             let got = inv_cbrt(x);
-            assert!(((got - want) / want).abs() < 1e-8, "{x}: {got} vs {want}");
+            assert!(((got - want) / want).abs() < 1.2e-5, "{x}: {got} vs {want}");
         }
         assert_eq!(inv_cbrt(0.0), f64::INFINITY);
         assert!(inv_cbrt(1e-310) > 0.0);

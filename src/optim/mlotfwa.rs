@@ -69,7 +69,60 @@ pub struct MlotfwaParams {
     /// Read z_j as a percentage of the generation's explosion sparks instead
     /// of a count (false: a count, as `G = Σ z_j` "repetitions" suggests).
     pub gaussian_as_percent: bool,
+    /// How the minimum amplitude evolves (see [`AmplitudeSchedule`]).
+    pub amplitude_schedule: AmplitudeSchedule,
+    /// The form of the Gaussian spark (see [`GaussianMutation`]).
+    pub gaussian_mutation: GaussianMutation,
+    /// Add GFWA's guided spark to each firework's explosion (one evaluation
+    /// per firework and generation; see [`GUIDE_FRACTION`]).
+    pub guided_sparks: bool,
+    /// With [`AmplitudeSchedule::Dynamic`]: the largest amplitude of any
+    /// firework, as a multiple of the core amplitude (`inf`: Eq. 21 unbounded).
+    pub amplitude_cap: f64,
 }
+
+/// How the minimum explosion amplitude (in practice the best firework's
+/// amplitude, Eq. 21 giving it ≈ 0) evolves during a solve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AmplitudeSchedule {
+    /// EFWA's budget schedule [`min_amplitude`] from `min_amplitude_init` to
+    /// `min_amplitude_final`, a floor for every firework.
+    Efwa,
+    /// A geometric budget schedule
+    /// `min_amplitude_init · (min_amplitude_final / min_amplitude_init)^p`
+    /// ([`geometric_min_amplitude`]), a floor for every firework.
+    Geometric,
+    /// dynFWA's core amplitude: it starts at `min_amplitude_init`, is
+    /// multiplied by [`CORE_AMPLIFICATION`] after a generation that lowered the
+    /// best cost and by [`CORE_REDUCTION`] otherwise, kept within
+    /// `[min_amplitude_final, amplitude]`, and is the floor of every firework.
+    Dynamic,
+}
+
+/// The form of a Gaussian spark (Eqs. 25–26; the extracted text lost the operator).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GaussianMutation {
+    /// FWA's: one random coordinate multiplied by N(1, 1) (pulls toward 0).
+    Scale,
+    /// EFWA's: `z = max(1, round(d·U(0, 1)))` random coordinates moved with
+    /// one common `e ~ N(0, 1)`, `x_k + (x*_k − x_k)·e`, x* the best firework.
+    TowardBest,
+    /// Every coordinate moved with one common `e ~ N(0, 1)`,
+    /// `x + (x* − x)·e`: a random point on the line through the spark and the
+    /// best firework.
+    TowardBestLine,
+}
+
+/// GFWA's σ: the guided spark uses the best and the worst 20 % of a
+/// firework's explosion sparks.
+pub const GUIDE_FRACTION: f64 = 0.2;
+
+/// dynFWA's amplification of the core amplitude after an improvement (1.2).
+pub const CORE_AMPLIFICATION: f64 = 1.2;
+/// dynFWA's reduction of the core amplitude otherwise (0.9).
+pub const CORE_REDUCTION: f64 = 0.9;
 
 impl Default for MlotfwaParams {
     fn default() -> Self {
@@ -85,6 +138,10 @@ impl Default for MlotfwaParams {
             gaussian_final: 70.0,
             learning_rate: 0.4,
             gaussian_as_percent: false,
+            amplitude_schedule: AmplitudeSchedule::Efwa,
+            gaussian_mutation: GaussianMutation::Scale,
+            amplitude_cap: f64::INFINITY,
+            guided_sparks: true,
         }
     }
 }
@@ -126,6 +183,9 @@ impl MlotfwaParams {
             if !(0.0..=1e6).contains(&v) {
                 return e(f, "must lie in [0, 1e6]");
             }
+        }
+        if !(self.amplitude_cap > 0.0) {
+            return e("amplitude_cap", "must be a positive number (or inf)");
         }
         if !(self.learning_rate > 0.0 && self.learning_rate < 1.0) {
             return e("learning_rate", "must lie in (0, 1)");
@@ -177,6 +237,28 @@ pub fn amplitudes(costs: &[f64], amplitude: f64, out: &mut [f64]) {
 pub fn min_amplitude(init: f64, fin: f64, p: f64) -> f64 {
     let p = p.clamp(0.0, 1.0);
     init - (init - fin) * ((2.0 - p) * p).sqrt()
+}
+
+/// The geometric minimum amplitude `init · (fin / init)^p` at budget
+/// fraction `p ∈ [0, 1]` (a constant rate of decay; `init` when `fin = 0`
+/// would make it degenerate, so `fin` is floored at `init · 1e-300`).
+pub fn geometric_min_amplitude(init: f64, fin: f64, p: f64) -> f64 {
+    let p = p.clamp(0.0, 1.0);
+    if init <= 0.0 {
+        return 0.0;
+    }
+    init * (fin.max(init * 1e-300) / init).powf(p)
+}
+
+/// dynFWA's update of the core amplitude: `×` [`CORE_AMPLIFICATION`] after
+/// an improvement, `×` [`CORE_REDUCTION`] otherwise, kept within `[lo, hi]`.
+pub fn core_amplitude(amp: f64, improved: bool, lo: f64, hi: f64) -> f64 {
+    let f = if improved {
+        CORE_AMPLIFICATION
+    } else {
+        CORE_REDUCTION
+    };
+    (amp * f).clamp(lo, hi)
 }
 
 /// The Gaussian-spark count of Eq. 26 at budget fraction `p = j / g_max`:
@@ -249,6 +331,7 @@ pub struct Mlotfwa {
     bounds: Bounds,
     params: MlotfwaParams,
     sigma: f64,
+    core_amp: f64,
     width: Vec<f64>,
     fw: Vec<f64>,
     fw_cost: Vec<f64>,
@@ -261,6 +344,7 @@ pub struct Mlotfwa {
     pool_parent: Vec<usize>,
     pool_len: usize,
     order: Vec<(f64, usize)>,
+    rank: Vec<(f64, usize)>,
     counts: Vec<usize>,
     amps: Vec<f64>,
     predicted: Vec<f64>,
@@ -288,7 +372,7 @@ impl Mlotfwa {
         } else {
             zmax
         };
-        let cap = smax + zmax;
+        let cap = smax + zmax + n;
         let width = bounds
             .lower()
             .iter()
@@ -298,6 +382,7 @@ impl Mlotfwa {
         let ev = Evaluator::new(&bounds);
         Ok(Mlotfwa {
             sigma: mantegna_sigma(LEVY_CHI),
+            core_amp: params.min_amplitude_init,
             width,
             fw: vec![0.0; n * d],
             fw_cost: vec![f64::INFINITY; n],
@@ -310,6 +395,7 @@ impl Mlotfwa {
             pool_parent: vec![0; cap],
             pool_len: 0,
             order: Vec::with_capacity(n + cap),
+            rank: Vec::with_capacity(params.max_sparks_per_firework()),
             counts: vec![0; n],
             amps: vec![0.0; n],
             predicted: vec![0.0; n],
@@ -344,7 +430,6 @@ impl Mlotfwa {
         let n = self.params.fireworks;
         let p = self.ev.progress();
         let evals_before = self.ev.evals;
-        let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
 
         spark_counts(
             &self.fw_cost,
@@ -354,18 +439,32 @@ impl Mlotfwa {
             &mut self.counts,
         );
         amplitudes(&self.fw_cost, self.params.amplitude, &mut self.amps);
-        let amin = min_amplitude(
+        let (a0, a1) = (
             self.params.min_amplitude_init,
             self.params.min_amplitude_final,
-            p,
         );
+        let amin = match self.params.amplitude_schedule {
+            AmplitudeSchedule::Geometric => geometric_min_amplitude(a0, a1, p),
+            _ => min_amplitude(a0, a1, p),
+        };
+        let best_before = self.fw_cost[0];
         for a in &mut self.amps {
             *a = a.max(amin);
+        }
+        if self.params.amplitude_schedule == AmplitudeSchedule::Dynamic {
+            // The fireworks are sorted: firework 0 is the core (best) one.
+            self.amps[0] = self.core_amp;
+            let cap = self.params.amplitude_cap * self.core_amp;
+            for a in &mut self.amps[1..] {
+                *a = a.min(cap);
+            }
         }
 
         // 1. Explosion with Lévy steps.
         self.pool_len = 0;
+        let mut n_guided = 0;
         'explode: for i in 0..n {
+            let start = self.pool_len;
             let src = &self.fw[i * d..(i + 1) * d];
             for _ in 0..self.counts[i] {
                 let slot = self.pool_len;
@@ -381,6 +480,7 @@ impl Mlotfwa {
                     &mut self.steps[..z],
                     &mut self.scratch[..z],
                 );
+                let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
                 for (&k, &l) in self.perm[..z].iter().zip(&self.steps[..z]) {
                     x[k] = reflect(x[k] + amp * self.width[k] * l, lo[k], hi[k]);
                 }
@@ -393,13 +493,33 @@ impl Mlotfwa {
                     None => break 'explode,
                 }
             }
+            if self.params.guided_sparks {
+                match self.guided_spark(obj, i, start) {
+                    Some(true) => n_guided += 1,
+                    Some(false) => {}
+                    None => break 'explode,
+                }
+            }
         }
 
-        // 2. Gaussian sparks: one coordinate times N(1, 1).
         let n_expl = self.pool_len;
+        let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
+        if self.params.amplitude_schedule == AmplitudeSchedule::Dynamic {
+            // dynFWA: amplify when a spark of the core firework improved on it.
+            let improved =
+                (0..n_expl).any(|q| self.pool_parent[q] == 0 && self.pool_cost[q] < best_before);
+            self.core_amp = core_amplitude(
+                self.core_amp,
+                improved,
+                self.params.min_amplitude_final,
+                self.params.amplitude,
+            );
+        }
+
+        // 2. Gaussian sparks.
         let mut zj = gaussian_count(self.params.gaussian_init, self.params.gaussian_final, p);
         if self.params.gaussian_as_percent {
-            zj = (zj as f64 * 0.01 * n_expl as f64).round() as usize;
+            zj = (zj as f64 * 0.01 * (n_expl - n_guided) as f64).round() as usize;
         }
         for _ in 0..zj {
             if self.ev.stopped() {
@@ -416,8 +536,27 @@ impl Mlotfwa {
                 self.pool_parent[q]
             };
             let x = &mut self.pool[slot * d..(slot + 1) * d];
-            let k = index(rng, d);
-            x[k] = reflect(x[k] * (1.0 + normal(rng)), lo[k], hi[k]);
+            let best = &self.fw[..d];
+            match self.params.gaussian_mutation {
+                GaussianMutation::Scale => {
+                    let k = index(rng, d);
+                    x[k] = reflect(x[k] * (1.0 + normal(rng)), lo[k], hi[k]);
+                }
+                GaussianMutation::TowardBest => {
+                    let z = ((d as f64) * unif(rng)).round().max(1.0) as usize;
+                    choose_dims(rng, &mut self.perm, z);
+                    let e = normal(rng);
+                    for &k in &self.perm[..z.min(d)] {
+                        x[k] = reflect(x[k] + (best[k] - x[k]) * e, lo[k], hi[k]);
+                    }
+                }
+                GaussianMutation::TowardBestLine => {
+                    let e = normal(rng);
+                    for k in 0..d {
+                        x[k] = reflect(x[k] + (best[k] - x[k]) * e, lo[k], hi[k]);
+                    }
+                }
+            }
             if let Some(c) = self.ev.eval(obj, x) {
                 self.pool_cost[slot] = c;
                 self.pool_parent[slot] = parent;
@@ -461,6 +600,49 @@ impl Mlotfwa {
         let remaining = self.ev.remaining_generations(per_gen).min(1e12);
         self.eliminate_losers(obj, rng, remaining);
         self.sort_fireworks();
+    }
+
+    /// GFWA's guided spark of firework `i`, whose explosion sparks are
+    /// `pool[start..pool_len]`: `x_i + (mean of the best σλ sparks − mean of
+    /// the worst σλ)`, σ = [`GUIDE_FRACTION`], reflected into the box.
+    /// `Some(true)` when one was evaluated, `Some(false)` when the firework
+    /// has too few sparks (fewer than 2), `None` when the budget ran out.
+    fn guided_spark(&mut self, obj: &mut dyn Objective, i: usize, start: usize) -> Option<bool> {
+        let d = self.bounds.dim();
+        let count = self.pool_len - start;
+        if count < 2 {
+            return Some(false);
+        }
+        if self.ev.stopped() {
+            return None;
+        }
+        self.rank.clear();
+        for q in start..self.pool_len {
+            self.rank.push((self.pool_cost[q], q));
+        }
+        self.rank.sort_unstable_by(|a, b| total_cmp(*a, *b));
+        let k = ((GUIDE_FRACTION * count as f64).round() as usize).clamp(1, count / 2);
+        let slot = self.pool_len;
+        let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
+        let (head, tail) = self.pool.split_at_mut(slot * d);
+        let x = &mut tail[..d];
+        x.copy_from_slice(&self.fw[i * d..(i + 1) * d]);
+        let inv = 1.0 / k as f64;
+        for t in 0..k {
+            let good = self.rank[t].1;
+            let bad = self.rank[count - 1 - t].1;
+            for j in 0..d {
+                x[j] += (head[good * d + j] - head[bad * d + j]) * inv;
+            }
+        }
+        for j in 0..d {
+            x[j] = reflect(x[j], lo[j], hi[j]);
+        }
+        let c = self.ev.eval(obj, x)?;
+        self.pool_cost[slot] = c;
+        self.pool_parent[slot] = i;
+        self.pool_len += 1;
+        Some(true)
     }
 
     /// Loser elimination on the current (sorted) fireworks: predicted costs
@@ -578,6 +760,7 @@ impl Optimizer for Mlotfwa {
         let d = self.bounds.dim();
         check_inputs(limits, d, warm_start)?;
         self.ev.begin(limits);
+        self.core_amp = self.params.min_amplitude_init;
         // The dimension permutation is part of the random state: reset it so
         // a solve depends on its seed only.
         for (k, v) in self.perm.iter_mut().enumerate() {
@@ -645,6 +828,111 @@ mod tests {
         assert!((min_amplitude(1.0, 0.0, 0.0) - 1.0).abs() < 1e-15);
         assert!((min_amplitude(1.0, 0.0, 1.0)).abs() < 1e-15);
         assert!((min_amplitude(2.0, 1.0, 0.5) - (2.0 - 0.75f64.sqrt())).abs() < 1e-15);
+    }
+
+    #[test]
+    fn geometric_and_dynamic_amplitudes_match_hand_computation() {
+        assert!((geometric_min_amplitude(1.0, 1e-4, 0.0) - 1.0).abs() < 1e-15);
+        assert!((geometric_min_amplitude(1.0, 1e-4, 0.5) - 1e-2).abs() < 1e-15);
+        assert!((geometric_min_amplitude(1.0, 1e-4, 1.0) - 1e-4).abs() < 1e-15);
+        assert!((geometric_min_amplitude(2.0, 0.0, 0.0) - 2.0).abs() < 1e-15);
+        assert!(geometric_min_amplitude(2.0, 0.0, 1.0) < 1e-290);
+        assert_eq!(geometric_min_amplitude(0.0, 0.0, 0.5), 0.0);
+        assert!((core_amplitude(1.0, true, 1e-3, 20.0) - 1.2).abs() < 1e-15);
+        assert!((core_amplitude(1.0, false, 1e-3, 20.0) - 0.9).abs() < 1e-15);
+        assert_eq!(core_amplitude(19.0, true, 1e-3, 20.0), 20.0);
+        assert_eq!(core_amplitude(1e-3, false, 1e-3, 20.0), 1e-3);
+    }
+
+    #[test]
+    fn guided_spark_adds_the_top_minus_bottom_mean() {
+        // One firework at (1, 1) with 10 sparks; σ = 0.2 → the best 2 and
+        // the worst 2 sparks. The spark of cost c sits at (c, −c): best mean
+        // (0.5, −0.5), worst mean (8.5, −8.5), Δ = (−8, 8).
+        let b = Bounds::cube(2, -10.0, 10.0).unwrap();
+        let p = MlotfwaParams {
+            fireworks: 1,
+            sparks: 10,
+            ..MlotfwaParams::default()
+        };
+        let mut o = Mlotfwa::new(b, p).unwrap();
+        o.ev.begin(&Limits::evaluations(1000));
+        o.fw[..2].copy_from_slice(&[1.0, 1.0]);
+        // Spark q has cost c = 7q mod 10 (out of order, to exercise the
+        // ranking) and sits at (c, −c).
+        for q in 0..10 {
+            let c = ((q * 7) % 10) as f64;
+            o.pool_cost[q] = c;
+            o.pool[2 * q] = c;
+            o.pool[2 * q + 1] = -c;
+        }
+        o.pool_len = 10;
+        let mut f = sphere;
+        assert_eq!(o.guided_spark(&mut f, 0, 0), Some(true));
+        assert_eq!(o.pool_len, 11);
+        assert_eq!(o.pool[20..22], [-7.0, 9.0]);
+        assert_eq!(o.pool_cost[10], 49.0 + 81.0);
+        // Reflected into the box when the step overshoots: from (−5, 5),
+        // −13 → −10 − (−13 + 10) = −7 and 13 → 7.
+        o.fw[..2].copy_from_slice(&[-5.0, 5.0]);
+        o.pool_len = 10;
+        assert_eq!(o.guided_spark(&mut f, 0, 0), Some(true));
+        assert_eq!(o.pool[20..22], [-7.0, 7.0]);
+        // Fewer than two sparks: none.
+        o.pool_len = 1;
+        assert_eq!(o.guided_spark(&mut f, 0, 0), Some(false));
+    }
+
+    #[test]
+    fn every_variant_stays_in_the_box_is_deterministic_and_converges() {
+        let b = Bounds::new(
+            vec![-3.0, -5.0, 0.5, -1.0, -2.0, -4.0, -1.0, -3.0, -2.0, -1.0],
+            vec![4.0, 2.0, 6.0, 3.0, 2.0, 1.0, 5.0, 3.0, 2.0, 1.0],
+        )
+        .unwrap();
+        for schedule in [
+            AmplitudeSchedule::Efwa,
+            AmplitudeSchedule::Geometric,
+            AmplitudeSchedule::Dynamic,
+        ] {
+            for mutation in [
+                GaussianMutation::Scale,
+                GaussianMutation::TowardBest,
+                GaussianMutation::TowardBestLine,
+            ] {
+                for guided in [false, true] {
+                    let p = MlotfwaParams {
+                        amplitude_schedule: schedule,
+                        gaussian_mutation: mutation,
+                        guided_sparks: guided,
+                        min_amplitude_final: 1e-6,
+                        ..MlotfwaParams::default()
+                    };
+                    let mut o = Mlotfwa::new(b.clone(), p).unwrap();
+                    // Shifted sphere: optimum at 0.3 in every coordinate
+                    // (0.5 + 0.3 for the third, whose box excludes 0.3).
+                    let inside = std::cell::Cell::new(true);
+                    let mut f = |x: &[f64]| {
+                        inside.set(inside.get() && b.contains(x));
+                        x.iter()
+                            .enumerate()
+                            .map(|(k, v)| (v - if k == 2 { 0.8 } else { 0.3 }).powi(2))
+                            .sum::<f64>()
+                    };
+                    let lim = Limits::evaluations(20_000);
+                    let r1 = o.solve(&mut f, &lim, &mut rng_from_seed(5), None).unwrap();
+                    assert!(inside.get(), "{schedule:?} {mutation:?} {guided}");
+                    let r2 = o.solve(&mut f, &lim, &mut rng_from_seed(5), None).unwrap();
+                    assert_eq!(r1.best_cost.to_bits(), r2.best_cost.to_bits());
+                    assert_eq!(r1.evaluations, 20_000);
+                    assert!(
+                        r1.best_cost < 1e-2,
+                        "{schedule:?} {mutation:?} {guided}: {}",
+                        r1.best_cost
+                    );
+                }
+            }
+        }
     }
 
     #[test]

@@ -44,7 +44,7 @@ pub mod pso;
 pub use fwa::{Fwa, FwaParams};
 pub use gwo::{Gwo, GwoParams};
 pub use lotfwa::{Lotfwa, LotfwaParams};
-pub use mlotfwa::{Mlotfwa, MlotfwaParams};
+pub use mlotfwa::{AmplitudeSchedule, GaussianMutation, Mlotfwa, MlotfwaParams};
 pub use pso::{Pso, PsoParams};
 
 /// The optimization algorithms behind [`Optimizer`].
