@@ -6,14 +6,19 @@
 //! 1. **Explosion** (Eqs. 19–23): firework i throws `ŝ_i` sparks (Eq. 19
 //!    bounded by Eq. 20 to `[round(a·m), round(b·m)]`) with amplitude `A_i`
 //!    (Eq. 21), floored at a minimum amplitude that shrinks with the budget
-//!    (as in EFWA); each spark moves `z = max(1, round(d·U(0,1)))` random
-//!    coordinates by `A_i · w_k · Lévy` (w_k the box width in that coordinate,
-//!    Lévy per Eq. 23 with its factor 0.01) and is reflected into the box (Eq. 24).
+//!    (EFWA's schedule by default, [`AmplitudeSchedule`]); each spark moves
+//!    `z = max(1, round(d·U(0,1)))` random coordinates by `A_i · w_k · Lévy`
+//!    (w_k the box width in that coordinate, Lévy per Eq. 23 with its factor
+//!    0.01) and is reflected into the box (Eq. 24). Then (default on,
+//!    `guided_sparks`) one **guided spark** per firework as in GFWA: the
+//!    firework plus the mean of its best 20 % sparks minus the mean of its
+//!    worst 20 %, reflected into the box.
 //! 2. **Gaussian sparks** (Eqs. 25–26): `z_j` times per generation (a count,
 //!    falling linearly from `z_init` to `z_fin` over the budget; optionally a
 //!    percentage of the generation's explosion sparks), a copy of a
-//!    random firework or explosion spark has one random coordinate multiplied by
-//!    `N(1, 1)` and reflected into the box.
+//!    random firework or explosion spark is mutated — by default one random
+//!    coordinate multiplied by `N(1, 1)` and reflected into the box
+//!    ([`GaussianMutation`] lists EFWA's alternatives).
 //! 3. **Selection**: the n best of fireworks + sparks (elitist).
 //! 4. **Loser elimination** (Eqs. 27–29): with `δ_j` the improvement of
 //!    firework j over the firework it descends from, its predicted final cost
@@ -23,9 +28,15 @@
 //!    multiply every coordinate by `N(1, 1)` when `Ĵ_j < best + 3Δ/4`;
 //!    otherwise re-initialise uniformly. The best firework is always kept.
 //!
+//! The guided spark is not in the paper: it is the one addition, chosen
+//! because it is what lifts MLoTFWA at every budget measured
+//! (`docs/optimizers.md`, "Variants measured"); with `guided_sparks = false`
+//! the algorithm is the paper's alone.
+//!
 //! Evaluations per generation: `Σ ŝ_i` (between `n·round(a·m)` and
-//! `n·round(b·m)`; 50–70 with the defaults) `+ z_j` (140 → 70) `+` at most
-//! `n − 1` for loser elimination; `n` more at initialisation.
+//! `n·round(b·m)`; 50–70 with the defaults) `+ n` guided sparks `+ z_j`
+//! (140 → 70) `+` at most `n − 1` for loser elimination; `n` more at
+//! initialisation.
 //! `docs/optimizers.md` lists every choice where the paper is unclear.
 //!
 //! ## References
@@ -36,6 +47,11 @@
 //!   (the minimum explosion amplitude).
 //! * Li, Tan (2018), "Loser-Out Tournament-Based Fireworks Algorithm for
 //!   Multimodal Function Optimization", IEEE Trans. Evol. Comput. 22(5).
+//! * Zheng, Janecek, Li, Tan (2014), "Dynamic Search in Fireworks
+//!   Algorithm", IEEE CEC 2014 (dynFWA's core-firework amplitude, ×1.2 / ×0.9).
+//! * Li, Zheng, Tan (2017), "The Effect of Information Utilization:
+//!   Introducing a Novel Guiding Spark in the Fireworks Algorithm", IEEE TEVC
+//!   21(1) (GFWA's guided spark, σ = 0.2).
 
 use super::common::{
     check_inputs, choose_dims, index, initial_point, levy_fill, mantegna_sigma, normal, reflect,
@@ -184,7 +200,7 @@ impl MlotfwaParams {
                 return e(f, "must lie in [0, 1e6]");
             }
         }
-        if !(self.amplitude_cap > 0.0) {
+        if self.amplitude_cap.is_nan() || self.amplitude_cap <= 0.0 {
             return e("amplitude_cap", "must be a positive number (or inf)");
         }
         if !(self.learning_rate > 0.0 && self.learning_rate < 1.0) {
