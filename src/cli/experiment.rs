@@ -37,7 +37,7 @@ pub struct ExperimentArgs {
 }
 
 /// (optimizer index, window index, seed, summary).
-type RunResult = (usize, usize, u64, Result<Summary>);
+type RunResult = (usize, usize, u64, Result<(Summary, f64)>);
 
 const OPTIMIZERS: [&str; 3] = ["mlotfwa", "fwa", "pso"];
 const WINDOWS: [&str; 3] = ["1", "2", "adaptive"];
@@ -81,6 +81,9 @@ fn stats(v: &[f64]) -> (f64, f64) {
 pub struct Cell {
     /// One summary per seed.
     pub runs: Vec<Summary>,
+    /// Per seed, the goal's margin to the nearest danger zone at the end of
+    /// the run, m (negative: the goal was inside a danger zone).
+    pub goal_margins: Vec<f64>,
 }
 
 impl Cell {
@@ -133,7 +136,7 @@ pub fn main(args: &ExperimentArgs) -> Result<()> {
                 let mut s = base.clone();
                 let r = apply_overrides(&mut s, Some(o), Some(w), Some(seed))
                     .and_then(|_| simulate(&s, &args.world, false, false))
-                    .map(|out| out.summary);
+                    .map(|out| (out.summary, out.goal_danger_margin));
                 if let Ok(mut v) = results.lock() {
                     v.push((oi, wi, seed, r));
                 }
@@ -149,7 +152,10 @@ pub fn main(args: &ExperimentArgs) -> Result<()> {
     let mut cells = vec![vec![Cell::default(); 3]; 3];
     for (oi, wi, seed, r) in results {
         match r {
-            Ok(m) => cells[oi][wi].runs.push(m),
+            Ok((m, g)) => {
+                cells[oi][wi].runs.push(m);
+                cells[oi][wi].goal_margins.push(g);
+            }
             Err(e) => eprintln!("{} P={} seed {seed}: {e}", OPTIMIZERS[oi], WINDOWS[wi]),
         }
     }
@@ -215,7 +221,7 @@ fn tables(cells: &[Vec<Cell>], seeds: u64) -> (String, Vec<Vec<String>>) {
         ]);
         (iae, gs, vc, tc, de)
     };
-    md += "## Table 8 — MLoTFWA, prediction window\n\n| window | IAE m (ours) | paper | GS ° (ours) | paper | VC (ours) | paper | danger entries | goal reached |\n|---|---|---|---|---|---|---|---|---|\n";
+    md += "## Table 8 — MLoTFWA, prediction window\n\n| window | IAE m (ours) | paper | GS ° (ours) | paper | VC (ours) | paper | danger entries | goal reached (missed with the goal inside a danger zone) |\n|---|---|---|---|---|---|---|---|---|\n";
     // one Markdown row of Tables 8 and 9: ours (mean ± std) beside the paper's
     let mut quality_line = |table: &str, oi: usize, wi: usize, label: &str, paper: &[f64; 3]| {
         let c = &cells[oi][wi];
@@ -225,8 +231,14 @@ fn tables(cells: &[Vec<Cell>], seeds: u64) -> (String, Vec<Vec<String>>) {
             .iter()
             .filter(|m| m.goal_reached && m.goal_error <= 2.0)
             .count();
+        let blocked = c
+            .runs
+            .iter()
+            .zip(&c.goal_margins)
+            .filter(|(m, g)| !(m.goal_reached && m.goal_error <= 2.0) && **g < 0.0)
+            .count();
         format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {}/{} |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {}/{} ({blocked} blocked) |\n",
             label,
             pm(iae, 3),
             paper[0],
@@ -242,7 +254,7 @@ fn tables(cells: &[Vec<Cell>], seeds: u64) -> (String, Vec<Vec<String>>) {
     for wi in 0..3 {
         md += &quality_line("8", 0, wi, WINDOWS[wi], &PAPER_T8[wi]);
     }
-    md += "\n## Table 9 — adaptive window, optimizer\n\n| optimizer | IAE m (ours) | paper | GS ° (ours) | paper | VC (ours) | paper | danger entries | goal reached |\n|---|---|---|---|---|---|---|---|---|\n";
+    md += "\n## Table 9 — adaptive window, optimizer\n\n| optimizer | IAE m (ours) | paper | GS ° (ours) | paper | VC (ours) | paper | danger entries | goal reached (missed with the goal inside a danger zone) |\n|---|---|---|---|---|---|---|---|---|\n";
     for oi in 0..3 {
         md += &quality_line("9", oi, 2, OPTIMIZERS[oi], &PAPER_T9[oi]);
     }

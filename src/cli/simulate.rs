@@ -137,7 +137,7 @@ pub fn main(args: &SimulateArgs) -> Result<()> {
     std::fs::create_dir_all(&args.out).map_err(|e| Error::io(&args.out, e))?;
     let out = simulate(&s, &args.world, true, !args.quiet)?;
     write_outputs(&args.out, &s, &out, !args.no_plots)?;
-    print!("{}", summary_markdown(&s, &out.summary));
+    print!("{}", run_markdown(&s, &out));
     Ok(())
 }
 
@@ -210,7 +210,7 @@ pub fn write_outputs(dir: &Path, s: &Scenario, out: &RunOutput, plots: bool) -> 
         .map_err(|e| Error::InvalidState(format!("cannot write JSON: {e}")))?;
     std::fs::write(&path, json + "\n").map_err(|e| Error::io(&path, e))?;
     let path = dir.join("summary.md");
-    std::fs::write(&path, summary_markdown(s, &out.summary)).map_err(|e| Error::io(&path, e))?;
+    std::fs::write(&path, run_markdown(s, out)).map_err(|e| Error::io(&path, e))?;
     if plots {
         let names: Vec<String> = s.vehicles.iter().map(|v| v.name.clone()).collect();
         crate::plot::write_figures(
@@ -233,6 +233,20 @@ fn window_name(s: &Scenario) -> String {
         WindowMode::Adaptive => "adaptive".into(),
         WindowMode::Fixed => s.controller.fixed_window.to_string(),
     }
+}
+
+/// The report of a run: [`summary_markdown`] and, when the goal was missed
+/// with the goal itself inside an obstacle's danger zone, a line saying so
+/// (the goal could not be reached without entering the zone).
+pub fn run_markdown(s: &Scenario, out: &RunOutput) -> String {
+    let mut t = summary_markdown(s, &out.summary);
+    if !out.summary.goal_reached && out.goal_danger_margin < 0.0 {
+        t += &format!(
+            "\nThe goal was blocked: at the end it lay {:.2} m inside an obstacle's danger zone.\n",
+            -out.goal_danger_margin
+        );
+    }
+    t
 }
 
 /// The summary as a Markdown report.

@@ -282,6 +282,10 @@ pub struct RunOptions {
 pub struct RunOutput {
     /// The metrics.
     pub summary: Summary,
+    /// The goal's distance to the nearest obstacle danger-zone boundary at
+    /// the end of the run, m (negative: the goal lies inside a danger zone,
+    /// so it cannot be reached without entering it; +∞ without obstacles).
+    pub goal_danger_margin: f64,
     /// Every period (empty unless `record`).
     pub records: Vec<PeriodRecord>,
 }
@@ -449,8 +453,14 @@ pub fn run(
             }
         }
     }
+    world.obstacles(&mut truth);
+    let goal_danger_margin = truth
+        .iter()
+        .map(|(c, r)| dist(scenario.goal.position, *c) - r - scenario.zones.obstacle_danger)
+        .fold(f64::INFINITY, f64::min);
     Ok(RunOutput {
         summary: metrics.summary(),
+        goal_danger_margin,
         records,
     })
 }
