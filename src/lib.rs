@@ -17,13 +17,15 @@
 //! * [`control`] — one vehicle's DMPC ([`control`]'s `Agent`) and the formation;
 //! * [`metrics`] — the closed-loop figures of merit of the paper (IAE, GS, VC, Tc);
 //! * [`ffi`] — the C ABI, [`fmi2`] and [`fmu`] — the FMI 2.0 Co-Simulation glue
-//!   and the two FMUs; [`cli`] — the `auv-formation` command.
+//!   and the two FMUs; [`cli`] — the `auv-formation` command;
+//! * [`campaign`] — the random-scenario safety campaign.
 //!
 //! ## References
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698, doi:10.3390/jmse12101698.
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
+pub mod campaign;
 pub mod cli;
 pub mod config;
 pub mod control;

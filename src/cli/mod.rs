@@ -1,9 +1,10 @@
 //! The `auv-formation` command line: one subcommand per job (open-loop plant
 //! runs, closed-loop simulations, the paper's experiments, optimizer
-//! benchmarks). Each subcommand lives in its own file and only translates
+//! benchmarks, the random-scenario safety campaign). Each subcommand lives in its own file and only translates
 //! arguments into calls of the core.
 
 pub mod bench_optimizers;
+pub mod campaign;
 pub mod experiment;
 pub mod fmu;
 pub mod plant;
@@ -84,6 +85,10 @@ pub enum Command {
     /// Reproduce the paper's Tables 8–10 over many seeds; writes
     /// DIR/tables.csv and DIR/tables.md.
     Experiment(experiment::ExperimentArgs),
+    /// Fly many random feasible scenarios (safety campaign); writes
+    /// DIR/campaign.csv, DIR/summary.md, DIR/summary.json and
+    /// DIR/failures/<id>.toml.
+    Campaign(campaign::CampaignArgs),
 }
 
 /// Entry point of the binary: parse, run, report errors on stderr.
@@ -165,5 +170,6 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Command::Fmu { command } => fmu::run(command),
         Command::Simulate(args) => simulate::main(&args),
         Command::Experiment(args) => experiment::main(&args),
+        Command::Campaign(args) => campaign::main(&args),
     }
 }
