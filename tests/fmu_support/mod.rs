@@ -19,19 +19,26 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// Builds the FMU libraries in the test's own profile (`debug`, or
+/// `release` under `cargo test --release`) and returns their directory.
 fn build_libraries() -> PathBuf {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
-        let status = std::process::Command::new(env!("CARGO"))
-            .args([
-                "build",
-                "--quiet",
-                "-p",
-                "AuvFormationPlant",
-                "-p",
-                "AuvFormationController",
-                "--manifest-path",
-            ])
+        let release = !cfg!(debug_assertions);
+        let mut cmd = std::process::Command::new(env!("CARGO"));
+        cmd.args([
+            "build",
+            "--quiet",
+            "-p",
+            "AuvFormationPlant",
+            "-p",
+            "AuvFormationController",
+        ]);
+        if release {
+            cmd.arg("--release");
+        }
+        let status = cmd
+            .arg("--manifest-path")
             .arg(root().join("Cargo.toml"))
             .status()
             .expect("run cargo");
@@ -39,7 +46,7 @@ fn build_libraries() -> PathBuf {
         std::env::var_os("CARGO_TARGET_DIR")
             .map(PathBuf::from)
             .unwrap_or_else(|| root().join("target"))
-            .join("debug")
+            .join(if release { "release" } else { "debug" })
     })
     .clone()
 }
