@@ -95,6 +95,9 @@ fn generator_is_deterministic() {
         assert_eq!(back, a);
     }
     assert_ne!(d.generate(1).unwrap(), d.generate(2).unwrap());
+    // every generated scenario also loads in the FMUs
+    assert!(d.vehicles[1] <= auv_formation::fmu::common::MAX_VEHICLES);
+    assert!(d.obstacles[1] <= auv_formation::fmu::common::MAX_OBSTACLES);
     // per-scenario seeds: deterministic, distinct, 31 bits
     let seeds: Vec<u64> = (0..200).map(|id| scenario_seed(1, id)).collect();
     assert_eq!(
