@@ -11,12 +11,14 @@
 //! suffix), everything else SI.
 
 pub mod control;
+pub mod faults;
 pub mod optimizer;
 pub mod plant;
 mod validate;
 mod world;
 
 pub use control::ControlConfig;
+pub use faults::FaultsConfig;
 pub use optimizer::OptimizerConfig;
 pub use plant::PlantConfig;
 pub use validate::Check;
@@ -55,6 +57,9 @@ pub struct Scenario {
     pub controller: ControlConfig,
     /// The optimizer every vehicle's DMPC uses (algorithm and budget).
     pub optimizer: OptimizerConfig,
+    /// Opt-in fault injection (none by default).
+    #[serde(skip_serializing_if = "FaultsConfig::is_empty")]
+    pub faults: FaultsConfig,
 }
 
 impl Default for Scenario {
@@ -72,6 +77,7 @@ impl Default for Scenario {
             plant: PlantConfig::default(),
             controller: ControlConfig::default(),
             optimizer: OptimizerConfig::default(),
+            faults: FaultsConfig::default(),
         }
     }
 }
@@ -136,6 +142,7 @@ impl Scenario {
         self.plant.validate()?;
         self.controller.validate()?;
         self.optimizer.validate()?;
+        self.faults.validate(self.vehicles.len())?;
         if self.vehicles.is_empty() {
             return Err(Error::config(
                 "vehicles",

@@ -175,7 +175,8 @@ impl OptimizerConfig {
             max_time: self
                 .time_limit_ms
                 .filter(|t| *t > 0.0 && t.is_finite())
-                .map(|t| Duration::from_secs_f64(t / 1000.0)),
+                // beyond `Duration`'s range (~5.8e11 years) it is no limit at all
+                .map(|t| Duration::try_from_secs_f64(t / 1000.0).unwrap_or(Duration::MAX)),
             target_cost: None,
         }
     }

@@ -767,3 +767,23 @@ impl Agent {
 fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
+
+// Read-only views for fault detection (`super::fault`).
+impl Agent {
+    /// A fresh actuator-fault monitor with this vehicle's prediction-model
+    /// velocity bounds and acceleration bounds.
+    pub fn actuator_monitor(&self) -> super::fault::ActuatorMonitor {
+        let amax = std::array::from_fn(|d| self.accel.0[d].abs().max(self.accel.1[d].abs()));
+        super::fault::ActuatorMonitor::new(self.model.nu_min, self.model.nu_max, amax)
+    }
+
+    /// Age beyond which a broadcast is stale, s (`controller.broadcast_max_age`).
+    pub fn broadcast_max_age(&self) -> f64 {
+        self.cfg.broadcast_max_age
+    }
+
+    /// Time of the last accepted observation, s (`None` before the first).
+    pub fn observed_at(&self) -> Option<f64> {
+        self.state.map(|_| self.time)
+    }
+}

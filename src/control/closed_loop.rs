@@ -7,8 +7,11 @@
 //! every vehicle's measured state and sonar contacts go to its agent, the
 //! formation exchanges broadcasts and solves, the commands go to the world,
 //! and the world advances T in plant steps h, the danger zones being checked
-//! on the ground truth after each.
+//! on the ground truth after each. The scenario's `[faults]` broadcast
+//! losses cut links here; every change of a vehicle's reported faults is
+//! logged in [`RunOutput::fault_changes`].
 
+use super::fault::Faults;
 use super::formation::Formation;
 use super::model::{Model, VehicleState};
 use super::tracker::Observation;
@@ -284,6 +287,9 @@ pub struct RunOutput {
     pub summary: Summary,
     /// Every period (empty unless `record`).
     pub records: Vec<PeriodRecord>,
+    /// Every change of a vehicle's reported faults: (time s, vehicle, the
+    /// new set), in time order (empty when no fault was ever reported).
+    pub fault_changes: Vec<(f64, usize, Faults)>,
 }
 
 /// Fly `formation` in `world` for the scenario's duration (or until the
@@ -339,6 +345,8 @@ pub fn run(
     let mut desired = vec![None; n];
     let mut records = Vec::new();
     let mut settled = 0usize;
+    let mut faults = vec![Faults::NONE; n];
+    let mut fault_changes = Vec::new();
     world.obstacles(&mut truth);
     for i in 0..n {
         positions[i] = world.state(i).position();
@@ -369,8 +377,20 @@ pub fn run(
         if let Some((v, from)) = options.link_loss {
             formation.set_link(v, t < from);
         }
+        for b in &scenario.faults.broadcast_loss {
+            if t >= b.from {
+                formation.set_link(b.vehicle, false);
+            }
+        }
         // a failed solve is counted below; the agent holds its last command
         let _ = formation.step();
+        for (i, seen) in faults.iter_mut().enumerate() {
+            let f = formation.faults(i);
+            if f != *seen {
+                fault_changes.push((t, i, f));
+                *seen = f;
+            }
+        }
         for i in 0..n {
             match (formation.failed(i), formation.report(i)) {
                 (false, Some(r)) => {
@@ -452,6 +472,7 @@ pub fn run(
     Ok(RunOutput {
         summary: metrics.summary(),
         records,
+        fault_changes,
     })
 }
 

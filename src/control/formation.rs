@@ -9,8 +9,13 @@
 //! the last one received, which ages). The agents solve independently, each
 //! with its own random stream, so solving them on several threads gives
 //! results bit-identical to the sequential order.
+//!
+//! The formation also reports each vehicle's faults ([`Formation::faults`],
+//! see [`super::fault`]); an agent whose observation of the period was
+//! rejected (non-finite input) does not solve and holds its last command.
 
 use super::agent::{Agent, Broadcast, OptimizerFactory, StepReport};
+use super::fault::{ActuatorMonitor, Faults};
 use super::model::VehicleState;
 use super::tracker::Observation;
 use crate::config::Scenario;
@@ -38,6 +43,9 @@ pub struct Formation {
     reports: Vec<Option<StepReport>>,
     errors: Vec<Option<String>>,
     threads: usize,
+    monitors: Vec<ActuatorMonitor>,
+    rejected: Vec<bool>,
+    neighbor_stale: Vec<bool>,
 }
 
 impl Formation {
@@ -59,6 +67,9 @@ impl Formation {
         }
         let n = agents.len();
         Ok(Formation {
+            monitors: agents.iter().map(|a| a.actuator_monitor()).collect(),
+            rejected: vec![false; n],
+            neighbor_stale: vec![false; n],
             agents,
             links: vec![true; n],
             last: vec![None; n],
@@ -137,10 +148,81 @@ impl Formation {
         state: VehicleState,
         contacts: &[Observation],
     ) -> Result<()> {
-        self.agents
+        let a = self
+            .agents
             .get_mut(i)
-            .ok_or_else(|| Error::input("vehicle index", format!("{i} out of range")))?
-            .observe(t, state, contacts)
+            .ok_or_else(|| Error::input("vehicle index", format!("{i} out of range")))?;
+        let applied = a.command();
+        match a.observe(t, state, contacts) {
+            Ok(()) => {
+                self.rejected[i] = false;
+                self.monitors[i].observe(t, &state, applied);
+                Ok(())
+            }
+            Err(e) => {
+                self.rejected[i] = true;
+                Err(e)
+            }
+        }
+    }
+
+    /// Mark agent `i`'s observation of this period as rejected (its caller
+    /// found the measurement invalid before passing it): at the next
+    /// [`Formation::step`] it does not solve and holds its last command.
+    pub fn reject_observation(&mut self, i: usize) {
+        if let Some(r) = self.rejected.get_mut(i) {
+            *r = true;
+        }
+    }
+
+    /// The faults of vehicle `i` after the last observation and step (see
+    /// [`super::fault`]); empty for an index out of range.
+    pub fn faults(&self, i: usize) -> Faults {
+        let Some(a) = self.agents.get(i) else {
+            return Faults::NONE;
+        };
+        let mut f = Faults::NONE;
+        let now = self
+            .agents
+            .iter()
+            .filter_map(|a| a.observed_at())
+            .fold(f64::NEG_INFINITY, f64::max);
+        let lost = self.last[i].is_some_and(|b| now - b.time > a.broadcast_max_age());
+        f.set(Faults::BROADCAST_LOST, lost);
+        let failed = self.failed(i);
+        f.set(
+            Faults::LEADER_LOST,
+            !failed && self.report(i).is_some_and(|r| r.leader_stale),
+        );
+        f.set(Faults::ACTUATOR, self.monitors[i].faulty());
+        f.set(Faults::SOLVE_FAILED, failed && !self.rejected[i]);
+        f.set(Faults::INPUT_REJECTED, self.rejected[i]);
+        f.set(Faults::NEIGHBOR_STALE, self.neighbor_stale[i]);
+        f
+    }
+
+    /// Vehicle `i`'s actuator-fault monitor.
+    pub fn actuator_monitor(&self, i: usize) -> Option<&ActuatorMonitor> {
+        self.monitors.get(i)
+    }
+
+    fn held(i: usize) -> Error {
+        Error::input(
+            format!("observation of vehicle {i}"),
+            "rejected this period (non-finite or out of order): the agent did not solve and holds its last command",
+        )
+    }
+
+    fn mark_stale_neighbors(&mut self) {
+        for (k, a) in self.agents.iter().enumerate() {
+            let (Some(t), age) = (a.observed_at(), a.broadcast_max_age()) else {
+                continue;
+            };
+            self.neighbor_stale[k] = self
+                .current
+                .iter()
+                .any(|b| b.sender != k && t - b.time > age);
+        }
     }
 
     /// The broadcasts the agents solved with in the last step.
@@ -164,12 +246,19 @@ impl Formation {
                 self.current.push(b);
             }
         }
+        self.mark_stale_neighbors();
         let bcs = &self.current;
+        let rejected = &self.rejected;
         let n = self.agents.len();
         let threads = self.threads.min(n);
         if threads <= 1 {
             for (k, a) in self.agents.iter_mut().enumerate() {
-                match a.solve(bcs) {
+                let r = if rejected[k] {
+                    Err(Self::held(k))
+                } else {
+                    a.solve(bcs)
+                };
+                match r {
                     Ok(r) => {
                         self.reports[k] = Some(r);
                         self.errors[k] = None;
@@ -183,9 +272,21 @@ impl Formation {
                 let handles: Vec<_> = self
                     .agents
                     .chunks_mut(chunk)
-                    .map(|ch| {
+                    .zip(rejected.chunks(chunk))
+                    .map(|(ch, rj)| {
                         let len = ch.len();
-                        let h = sc.spawn(move || ch.iter_mut().map(|a| a.solve(bcs)).collect());
+                        let h = sc.spawn(move || {
+                            ch.iter_mut()
+                                .zip(rj)
+                                .map(|(a, r)| {
+                                    if *r {
+                                        Err(Self::held(a.index()))
+                                    } else {
+                                        a.solve(bcs)
+                                    }
+                                })
+                                .collect()
+                        });
                         (len, h)
                     })
                     .collect();

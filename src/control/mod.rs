@@ -22,6 +22,7 @@ pub mod agent;
 pub mod closed_loop;
 pub mod cost;
 pub mod detour;
+pub mod fault;
 pub mod feedback;
 pub mod formation;
 pub mod model;
@@ -30,6 +31,7 @@ pub mod window;
 
 pub use agent::{Agent, Broadcast, OptimizerFactory, StepReport, TrajectoryPoint};
 pub use cost::{CostWeights, NeighborTerm, ObstacleTerm, Problem, Terms};
+pub use fault::Faults;
 pub use formation::{agent_seed, Formation};
 pub use model::{Model, VehicleState};
 pub use tracker::{Observation, Track, Tracker};

@@ -8,6 +8,13 @@
 //! ([`auvf_metrics_record_period`]), solve ([`auvf_formation_step`]), record
 //! the solves, apply the commands to the vehicles, then advance the plant by
 //! T in sub-steps, recording safety after each ([`auvf_metrics_record_safety`]).
+//!
+//! Faults: [`auvf_formation_faults`] and [`auvf_agent_faults`] give a
+//! vehicle's fault bits (`AUVF_FAULT_*`, see [`crate::control::fault`]). A
+//! rejected input (non-finite state, contact or broadcast) returns
+//! `INVALID_PARAMETER` with a message naming it; the agent then does not
+//! solve with it and holds its last good command, and the handle stays
+//! usable: the next valid input clears the fault.
 
 use super::plant::{AuvfContact, AuvfPlant, AuvfVehicleState};
 use super::scenario::{self, AuvfScenarioConfig};
@@ -16,6 +23,7 @@ use crate::config::control::MAX_WINDOW;
 use crate::config::Scenario;
 use crate::control::agent::{Agent, Broadcast, StepReport, TrajectoryPoint};
 use crate::control::closed_loop::build_formation;
+use crate::control::fault::{ActuatorMonitor, Faults};
 use crate::control::formation::{agent_seed, Formation};
 use crate::control::model::VehicleState;
 use crate::control::tracker::Observation;
@@ -209,6 +217,91 @@ unsafe fn contacts_in(
     Ok(())
 }
 
+// ------------------------------------------------------------------- faults
+
+/// Fault bit: the others hold only a stale broadcast of this vehicle (it
+/// stopped broadcasting).
+pub const AUVF_FAULT_BROADCAST_LOST: u32 = Faults::BROADCAST_LOST.bits();
+/// Fault bit: (follower) the leader's broadcast is stale; holding station.
+pub const AUVF_FAULT_LEADER_LOST: u32 = Faults::LEADER_LOST.bits();
+/// Fault bit: the vehicle does not move as commanded (stuck or saturated
+/// actuator), from the measured velocity against the applied command.
+pub const AUVF_FAULT_ACTUATOR: u32 = Faults::ACTUATOR.bits();
+/// Fault bit: the last solve failed; the last good command is held.
+pub const AUVF_FAULT_SOLVE_FAILED: u32 = Faults::SOLVE_FAILED.bits();
+/// Fault bit: the last input was rejected (non-finite or out of order); the
+/// last good command is held.
+pub const AUVF_FAULT_INPUT_REJECTED: u32 = Faults::INPUT_REJECTED.bits();
+/// Fault bit: the vehicle avoids a neighbour whose broadcast is stale.
+pub const AUVF_FAULT_NEIGHBOR_STALE: u32 = Faults::NEIGHBOR_STALE.bits();
+
+/// Write vehicle `vehicle`'s fault bits (`AUVF_FAULT_*`, 0 = none) after the
+/// last observation and step to `*faults`.
+///
+/// # Safety
+/// `formation` must be a live handle, `faults` writable.
+#[no_mangle]
+pub unsafe extern "C" fn auvf_formation_faults(
+    formation: *const AuvfFormation,
+    vehicle: usize,
+    faults: *mut u32,
+) -> AuvfStatus {
+    guard(|| {
+        // SAFETY: per the contract.
+        let f = unsafe { ptr::as_ref(formation, "formation") }?;
+        check_agent(f.inner.len(), vehicle)?;
+        // SAFETY: per the contract.
+        unsafe { ptr::write(faults, f.inner.faults(vehicle).bits(), "faults") }
+    })
+}
+
+/// Write the agent's fault bits (`AUVF_FAULT_*` except `BROADCAST_LOST`,
+/// which only a formation can see) to `*faults`.
+///
+/// # Safety
+/// `agent` must be a live handle, `faults` writable.
+#[no_mangle]
+pub unsafe extern "C" fn auvf_agent_faults(
+    agent: *const AuvfAgent,
+    faults: *mut u32,
+) -> AuvfStatus {
+    guard(|| {
+        // SAFETY: per the contract.
+        let a = unsafe { ptr::as_ref(agent, "agent") }?;
+        let mut f = Faults::NONE;
+        f.set(Faults::ACTUATOR, a.monitor.faulty());
+        f.set(Faults::INPUT_REJECTED, a.rejected || a.bad_broadcasts);
+        f.set(Faults::SOLVE_FAILED, a.solve_failed);
+        f.set(
+            Faults::LEADER_LOST,
+            !a.solve_failed && a.inner.last_report().is_some_and(|r| r.leader_stale),
+        );
+        f.set(Faults::NEIGHBOR_STALE, a.neighbor_stale);
+        // SAFETY: per the contract.
+        unsafe { ptr::write(faults, f.bits(), "faults") }
+    })
+}
+
+/// Check the broadcasts a C caller passes: every number finite, `dt > 0`.
+fn check_broadcasts(bs: &[AuvfBroadcast]) -> Result<(), FfiError> {
+    for (k, b) in bs.iter().enumerate() {
+        let bad = if !(b.dt.is_finite() && b.dt > 0.0) {
+            Some("dt must be finite and > 0")
+        } else if !Broadcast::from(b).is_finite() {
+            Some("a time, pose, velocity or trajectory value is not finite")
+        } else {
+            None
+        };
+        if let Some(why) = bad {
+            return Err(FfiError::invalid(
+                &format!("broadcasts[{k}] (sender {})", b.sender),
+                format!("{why}; the agent did not solve and holds its last command"),
+            ));
+        }
+    }
+    Ok(())
+}
+
 // ---------------------------------------------------------------- formation
 
 /// N agents with their broadcast exchange (opaque).
@@ -297,7 +390,8 @@ pub unsafe extern "C" fn auvf_formation_vehicle_count(
 /// and `rudder` are ignored) and its `n_contacts` sonar contacts.
 ///
 /// Errors: `NULL_PARAMETER`, `INVALID_PARAMETER` (index, non-finite value,
-/// time going backwards; the agent keeps its previous measurement).
+/// time going backwards; the agent keeps its previous measurement, does not
+/// solve at the next [`auvf_formation_step`] and holds its last command).
 ///
 /// # Safety
 /// `formation` must be a live handle, `state` valid, `contacts` NULL with
@@ -315,13 +409,19 @@ pub unsafe extern "C" fn auvf_formation_observe(
         // SAFETY: per the contract.
         let f = unsafe { ptr::as_mut(formation, "formation") }?;
         check_agent(f.inner.len(), vehicle)?;
-        // SAFETY: per the contract.
-        let s = state_in(unsafe { ptr::as_ref(state, "state") }?)?;
-        // SAFETY: per the contract.
-        unsafe { contacts_in(contacts, n_contacts, &mut f.observations) }?;
-        f.inner.observe(vehicle, t, s, &f.observations)?;
-        f.observed[vehicle] = true;
-        Ok(())
+        let r = (|| -> Result<(), FfiError> {
+            // SAFETY: per the contract.
+            let s = state_in(unsafe { ptr::as_ref(state, "state") }?)?;
+            // SAFETY: per the contract.
+            unsafe { contacts_in(contacts, n_contacts, &mut f.observations) }?;
+            f.inner.observe(vehicle, t, s, &f.observations)?;
+            Ok(())
+        })();
+        match r {
+            Ok(()) => f.observed[vehicle] = true,
+            Err(_) => f.inner.reject_observation(vehicle),
+        }
+        r
     })
 }
 
@@ -434,6 +534,11 @@ pub struct AuvfAgent {
     observed: bool,
     observations: Vec<Observation>,
     broadcasts: Vec<Broadcast>,
+    monitor: ActuatorMonitor,
+    rejected: bool,
+    bad_broadcasts: bool,
+    solve_failed: bool,
+    neighbor_stale: bool,
 }
 
 fn new_agent(s: &Scenario, vehicle: usize) -> Result<AuvfAgent, FfiError> {
@@ -443,6 +548,11 @@ fn new_agent(s: &Scenario, vehicle: usize) -> Result<AuvfAgent, FfiError> {
     let mut make = |b: &crate::optim::Bounds| crate::optim::build(cfg.algorithm, b.clone(), &cfg);
     let inner = Agent::new(s, vehicle, &mut make, limits, agent_seed(s.seed, vehicle))?;
     Ok(AuvfAgent {
+        monitor: inner.actuator_monitor(),
+        rejected: false,
+        bad_broadcasts: false,
+        solve_failed: false,
+        neighbor_stale: false,
         inner,
         observed: false,
         observations: Vec::with_capacity(16),
@@ -516,13 +626,21 @@ pub unsafe extern "C" fn auvf_agent_observe(
     guard(|| {
         // SAFETY: per the contract.
         let a = unsafe { ptr::as_mut(agent, "agent") }?;
-        // SAFETY: per the contract.
-        let s = state_in(unsafe { ptr::as_ref(state, "state") }?)?;
-        // SAFETY: per the contract.
-        unsafe { contacts_in(contacts, n_contacts, &mut a.observations) }?;
-        a.inner.observe(t, s, &a.observations)?;
-        a.observed = true;
-        Ok(())
+        let r = (|| -> Result<(), FfiError> {
+            // SAFETY: per the contract.
+            let s = state_in(unsafe { ptr::as_ref(state, "state") }?)?;
+            // SAFETY: per the contract.
+            unsafe { contacts_in(contacts, n_contacts, &mut a.observations) }?;
+            let applied = a.inner.command();
+            a.inner.observe(t, s, &a.observations)?;
+            a.monitor.observe(t, &s, applied);
+            Ok(())
+        })();
+        a.rejected = r.is_err();
+        if r.is_ok() {
+            a.observed = true;
+        }
+        r
     })
 }
 
@@ -551,10 +669,13 @@ pub unsafe extern "C" fn auvf_agent_broadcast(
 }
 
 /// Plan this period with the formation's broadcasts (`n` of them, any order;
-/// the agent's own and non-finite ones are ignored) and update the command.
+/// the agent's own is ignored) and update the command.
 ///
-/// Errors: `INVALID_STATE` before the first observation, `NUMERICAL` when the
-/// solve fails (the last command is held).
+/// Errors: `INVALID_PARAMETER` for a broadcast with a non-finite value or
+/// `dt <= 0` (named in the message); `INVALID_STATE` before the first
+/// observation or when this period's observation was rejected;
+/// `NUMERICAL` when the solve fails. On every error the agent does not
+/// solve and holds its last good command.
 ///
 /// # Safety
 /// `agent` must be a live handle; `broadcasts` NULL with `n == 0`, or `n` broadcasts.
@@ -569,9 +690,26 @@ pub unsafe extern "C" fn auvf_agent_solve(
         let a = unsafe { ptr::as_mut(agent, "agent") }?;
         // SAFETY: per the contract.
         let bs = unsafe { ptr::slice(broadcasts, n, "broadcasts") }?;
+        a.bad_broadcasts = check_broadcasts(bs).is_err();
+        check_broadcasts(bs)?;
+        if a.rejected {
+            return Err(FfiError::new(
+                AuvfStatus::InvalidState,
+                "this period's observation was rejected: the agent did not solve and holds its last command",
+            ));
+        }
         a.broadcasts.clear();
         a.broadcasts.extend(bs.iter().map(Broadcast::from));
-        a.inner.solve(&a.broadcasts)?;
+        if let Some(t) = a.inner.observed_at() {
+            let (me, age) = (a.inner.index(), a.inner.broadcast_max_age());
+            a.neighbor_stale = a
+                .broadcasts
+                .iter()
+                .any(|b| b.sender != me && t - b.time > age);
+        }
+        let r = a.inner.solve(&a.broadcasts);
+        a.solve_failed = r.is_err();
+        r?;
         Ok(())
     })
 }

@@ -141,7 +141,9 @@ fn settings(c: &AuvfOptimizerConfig) -> Result<(Algorithm, OptimizerConfig, Limi
     let limits = Limits {
         max_generations: Some(c.max_generations),
         max_evaluations: (c.max_evaluations > 0).then_some(c.max_evaluations),
-        max_time: (c.max_time_s > 0.0).then(|| Duration::from_secs_f64(c.max_time_s)),
+        // beyond `Duration`'s range (~5.8e11 years) it is no limit at all
+        max_time: (c.max_time_s > 0.0)
+            .then(|| Duration::try_from_secs_f64(c.max_time_s).unwrap_or(Duration::MAX)),
         target_cost: c.use_target.then_some(c.target_cost),
     };
     Ok((algorithm, cfg, limits))

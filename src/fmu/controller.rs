@@ -6,7 +6,14 @@
 //! plant FMU's outputs of the same names) and `mission.complete`.
 //! Outputs: every vehicle's body-acceleration command, its desired
 //! position, window P, cost, compute time and feasibility, and the
-//! tracking metrics of [`crate::metrics`] (IAE, GS, VC, Tc, goal).
+//! tracking metrics of [`crate::metrics`] (IAE, GS, VC, Tc, goal), and
+//! every vehicle's fault bits (`auv[i].faults`, see [`crate::control::fault`];
+//! the scenario's `[faults]` broadcast losses are applied here).
+//!
+//! A non-finite or out-of-range input is refused by `fmi2SetReal` with
+//! `fmi2Error` before any value is applied: the command outputs keep the
+//! last good commands and stay readable, and a master resumes from an FMU
+//! state saved earlier (`fmi2SetFMUstate`) or with `fmi2Reset`.
 //!
 //! ## Timing (sampled controller, no direct feedthrough)
 //!
@@ -41,7 +48,7 @@ use super::common::{
     ETA_NAMES, MAX_VEHICLES, NU_NAMES, SONAR_NAMES, SONAR_SLOTS,
 };
 use crate::config::control::{WindowMode, MAX_WINDOW};
-use crate::config::Scenario;
+use crate::config::{FaultsConfig, Scenario};
 use crate::control::closed_loop::build_formation;
 use crate::control::model::VehicleState;
 use crate::control::tracker::Observation;
@@ -90,6 +97,7 @@ pub struct AuvFormationController {
     elapsed: [f64; MAX_VEHICLES],
     feasible: [bool; MAX_VEHICLES],
     failed: [bool; MAX_VEHICLES],
+    faults: [i32; MAX_VEHICLES],
     // internal
     #[serde(with = "super::common::scenario_toml")]
     scenario: Scenario,
@@ -204,7 +212,8 @@ impl AuvFormationController {
             .formation
             .as_mut()
             .ok_or_else(|| FmiError::error("the controller is not initialized"))?;
-        apply(f, t, &states, &contacts, observe, false)?;
+        let faults = &self.scenario.faults;
+        apply(f, faults, t, &states, &contacts, observe, false)?;
         let vs = |x: &[f64; 10]| VehicleState {
             eta: [x[0], x[1], x[2], x[3], x[4]],
             nu: [x[5], x[6], x[7], x[8], x[9]],
@@ -220,7 +229,7 @@ impl AuvFormationController {
             self.desired[i] = d.unwrap_or([f64::NAN; 3]);
         }
         if solve {
-            apply(f, t, &states, &contacts, false, true)?;
+            apply(f, faults, t, &states, &contacts, false, true)?;
             for i in 0..n {
                 match (f.failed(i), f.report(i)) {
                     (false, Some(r)) => {
@@ -237,6 +246,9 @@ impl AuvFormationController {
                 self.feasible[i] = rep.is_some_and(|r| r.feasible);
                 self.failed[i] = f.failed(i);
             }
+        }
+        for i in 0..n {
+            self.faults[i] = f.faults(i).bits() as i32;
         }
         if observe && self.history {
             self.log.push(Sample {
@@ -260,9 +272,11 @@ impl AuvFormationController {
     }
 }
 
-/// Feed one sample to the formation and (if `solve`) solve.
+/// Feed one sample to the formation and (if `solve`) solve, with the
+/// scenario's broadcast losses applied.
 fn apply(
     f: &mut Formation,
+    faults: &FaultsConfig,
     t: f64,
     states: &[[f64; 10]],
     contacts: &[Vec<[f64; 4]>],
@@ -285,6 +299,11 @@ fn apply(
         }
     }
     if solve {
+        for b in &faults.broadcast_loss {
+            if t >= b.from {
+                f.set_link(b.vehicle, false);
+            }
+        }
         // a failed solve is reported per vehicle; the agent holds its command
         let _ = f.step();
     }
@@ -478,6 +497,11 @@ impl Fmi2Model for AuvFormationController {
         t.boolean("fmu_state.history", |m| m.history)
             .parameter_boolean(true, |m, v| m.history = v)
             .describe("Keep the samples for fmi2GetFMUstate (restoring replays them); false: flat memory over any run length, and the FMU state cannot be saved once the controller has sampled");
+        for i in 0..MAX_VEHICLES {
+            t.integer(format!("{}.faults", auv(i)), move |m| m.faults[i])
+                .output()
+                .describe("Fault bits at the last sample: 1 broadcast lost, 2 leader lost (holding station), 4 actuator (motion does not follow the command), 8 solve failed, 16 input rejected, 32 avoiding a stale neighbour; 0 = none");
+        }
     }
 
     fn instantiate(ctx: &InstanceContext) -> Result<Self, FmiError> {
@@ -504,6 +528,7 @@ impl Fmi2Model for AuvFormationController {
             elapsed: [0.0; MAX_VEHICLES],
             feasible: [false; MAX_VEHICLES],
             failed: [false; MAX_VEHICLES],
+            faults: [0; MAX_VEHICLES],
             metrics: accumulator(&s),
             scenario: s,
             k_next: 0,
@@ -564,7 +589,15 @@ impl Fmi2Model for AuvFormationController {
         let s = &m.scenario;
         let mut f = build_formation(s, s.seed).map_err(err)?;
         for smp in &m.log {
-            apply(&mut f, smp.t, &smp.states, &smp.contacts, true, smp.solved)?;
+            apply(
+                &mut f,
+                &s.faults,
+                smp.t,
+                &smp.states,
+                &smp.contacts,
+                true,
+                smp.solved,
+            )?;
         }
         m.formation = Some(f);
         *self = m;

@@ -31,6 +31,14 @@
 //! stochastic element (the current; each obstacle by its index), so adding an
 //! obstacle does not change the current's path.
 //!
+//! ## Injected faults
+//! The scenario's `[faults]` section (none by default, which leaves every
+//! result bit-identical): a sonar dropout probability (each contact of each
+//! scan is missed independently, decided by a hash of the seed, the
+//! vehicle, the obstacle and the grid time, so the same scan always answers
+//! the same) and stuck actuators (from a time on, the actuator's command is
+//! replaced by the fixed value, clamped to its range; its lag still applies).
+//!
 //! ## References
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698, Eqs. 5–7, Tables 3–5.
 //! * T. I. Fossen, *Handbook of Marine Craft Hydrodynamics and Motion
@@ -113,7 +121,25 @@ pub struct Ocean {
     /// Disturbance-observer time constant, s (0 = off).
     dob: f64,
     failed: Option<String>,
+    /// Injected faults of the scenario's `[faults]` section (none by default).
+    #[serde(default)]
+    faults: PlantFaults,
 }
+
+/// The plant's share of the `[faults]` section, resolved to indices and SI
+/// units.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+struct PlantFaults {
+    /// Probability that a contact of a scan is missed.
+    sonar_dropout: f64,
+    /// Seed of the dropout draws.
+    dropout_seed: u64,
+    /// (vehicle, actuator index, from time s, value in N or rad).
+    stuck: Vec<(usize, usize, f64, f64)>,
+}
+
+/// Stream index of the sonar dropout draws in [`stream_seed`].
+pub const STREAM_SONAR_DROPOUT: u64 = 2;
 
 /// Stream index of the current in [`stream_seed`].
 pub const STREAM_CURRENT: u64 = 1;
@@ -225,6 +251,23 @@ impl Ocean {
             obstacle_states,
             dob,
             failed: None,
+            faults: PlantFaults {
+                sonar_dropout: scenario.faults.sonar_dropout,
+                dropout_seed: stream_seed(seed, STREAM_SONAR_DROPOUT),
+                stuck: scenario
+                    .faults
+                    .stuck_actuator
+                    .iter()
+                    .map(|f| {
+                        let v = if f.actuator.is_rudder() {
+                            f.value.to_radians()
+                        } else {
+                            f.value
+                        };
+                        (f.vehicle, f.actuator.index(), f.from, v)
+                    })
+                    .collect(),
+            },
         })
     }
 
@@ -368,7 +411,7 @@ impl Ocean {
 
     /// The obstacles vehicle `i`'s sonar sees now, written into `out`
     /// (cleared first; no allocation when it has the capacity), in scenario
-    /// order.
+    /// order, less the contacts the configured dropout misses.
     ///
     /// # Errors
     /// [`Error::InvalidInput`] for a bad index.
@@ -377,12 +420,26 @@ impl Ocean {
         out.clear();
         let eta = &self.states[i].eta;
         let p = [eta[0], eta[1], eta[2]];
-        for o in &self.obstacle_states {
+        let dropout = self.faults.sonar_dropout;
+        for (k, o) in self.obstacle_states.iter().enumerate() {
             if let Some(c) = self.sonar.detect(p, eta[4], o.center, o.radius) {
+                if dropout > 0.0 && self.dropped(i, k, dropout) {
+                    continue;
+                }
                 out.push(c);
             }
         }
         Ok(())
+    }
+
+    /// Whether the scan of vehicle `i` at the current time misses obstacle
+    /// `k` (a hash of the seed, the vehicle, the obstacle and the time step,
+    /// so the same scan always gives the same answer).
+    fn dropped(&self, i: usize, k: usize, p: f64) -> bool {
+        let scan = self.n.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ self.frac.to_bits();
+        let z = splitmix(self.faults.dropout_seed ^ splitmix(scan ^ ((i as u64) << 32 | k as u64)));
+        // 53 random bits → [0, 1)
+        ((z >> 11) as f64) * (1.0 / (1u64 << 53) as f64) < p
     }
 
     /// The true body acceleration ν̇ of vehicle `i` now (with the current
@@ -472,7 +529,27 @@ impl Ocean {
         }
     }
 
-    fn actuator_command(&self, i: usize) -> [f64; N_ACT] {
+    fn actuator_command(&self, i: usize, t: f64) -> [f64; N_ACT] {
+        let cmd = self.healthy_actuator_command(i);
+        if self.faults.stuck.is_empty() {
+            return cmd;
+        }
+        let mut cmd = cmd;
+        let mut stuck = false;
+        for &(v, a, from, value) in &self.faults.stuck {
+            if v == i && t >= from {
+                cmd[a] = value;
+                stuck = true;
+            }
+        }
+        if stuck {
+            self.actuators.saturate(&cmd)
+        } else {
+            cmd
+        }
+    }
+
+    fn healthy_actuator_command(&self, i: usize) -> [f64; N_ACT] {
         let s = &self.states[i];
         match &self.commands[i] {
             Command::Acceleration(a) => inner_loop(
@@ -495,8 +572,9 @@ impl Ocean {
         if dt <= 0.0 {
             return Ok(());
         }
+        let t = self.t0 + self.n as f64 * self.h + ta;
         for i in 0..self.states.len() {
-            let cmd = self.actuator_command(i);
+            let cmd = self.actuator_command(i, t);
             // the lags are integrated exactly (constant command over the step)
             let a0 = self.states[i].actuators;
             let set = &self.actuators;

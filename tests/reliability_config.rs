@@ -1,0 +1,59 @@
+//! Property: the scenario parser never panics — on mutations of the paper's
+//! file (bytes, numbers, keys and lines replaced: most get past the syntax
+//! into validation) and on arbitrary text; whatever validates writes back
+//! to TOML that parses to the same text. The fuzz target `scenario_toml`
+//! checks the same with coverage guidance.
+
+mod reliability_support;
+
+use proptest::prelude::*;
+use reliability_support::toml_mutate;
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    #[test]
+    fn mutated_paper_toml_never_panics(data in proptest::collection::vec(any::<u8>(), 0..96)) {
+        toml_mutate::parse(&toml_mutate::mutate(&data));
+    }
+
+    #[test]
+    fn arbitrary_text_never_panics(text in "\\PC{0,200}") {
+        toml_mutate::parse(&text);
+    }
+}
+
+#[test]
+fn the_unmutated_file_is_the_paper_scenario() {
+    let s = toml_mutate::parse(toml_mutate::PAPER).expect("paper.toml validates");
+    assert_eq!(s, auv_formation::config::Scenario::paper());
+}
+
+#[test]
+fn mutations_reach_validation() {
+    // the mutator is useful only if many mutants are valid TOML that then
+    // passes or fails validation, rather than all failing on syntax
+    let (mut toml_ok, mut valid) = (0, 0);
+    let mut x = 0x2545_f491_4f6c_dd1du64;
+    for _ in 0..200 {
+        let data: Vec<u8> = (0..32)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                x as u8
+            })
+            .collect();
+        let text = toml_mutate::mutate(&data);
+        if text.parse::<toml::Table>().is_ok() {
+            toml_ok += 1;
+            valid += usize::from(toml_mutate::parse(&text).is_some());
+        }
+    }
+    assert!(toml_ok > 60, "only {toml_ok} of 200 mutants are valid TOML");
+    assert!(
+        valid < toml_ok,
+        "no mutant fails validation ({valid} of {toml_ok})"
+    );
+    assert!(valid > 0, "every mutant fails validation");
+}
