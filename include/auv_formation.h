@@ -14,6 +14,39 @@
 #define AUVF_MAX_WINDOW 12
 
 /**
+ * Fault bit: the others hold only a stale broadcast of this vehicle (it
+ * stopped broadcasting).
+ */
+#define AUVF_FAULT_BROADCAST_LOST 1
+
+/**
+ * Fault bit: (follower) the leader's broadcast is stale; holding station.
+ */
+#define AUVF_FAULT_LEADER_LOST 2
+
+/**
+ * Fault bit: the vehicle does not move as commanded (stuck or saturated
+ * actuator), from the measured velocity against the applied command.
+ */
+#define AUVF_FAULT_ACTUATOR 4
+
+/**
+ * Fault bit: the last solve failed; the last good command is held.
+ */
+#define AUVF_FAULT_SOLVE_FAILED 8
+
+/**
+ * Fault bit: the last input was rejected (non-finite or out of order); the
+ * last good command is held.
+ */
+#define AUVF_FAULT_INPUT_REJECTED 16
+
+/**
+ * Fault bit: the vehicle avoids a neighbour whose broadcast is stale.
+ */
+#define AUVF_FAULT_NEIGHBOR_STALE 32
+
+/**
  * The result of every fallible C ABI call.
  */
 typedef enum {
@@ -476,6 +509,24 @@ AuvfStatus auvf_last_error(char *buf, size_t len, size_t *out_len);
 AuvfStatus auvf_test_panic(void);
 
 /**
+ * Write vehicle `vehicle`'s fault bits (`AUVF_FAULT_*`, 0 = none) after the
+ * last observation and step to `*faults`.
+ *
+ * # Safety
+ * `formation` must be a live handle, `faults` writable.
+ */
+AuvfStatus auvf_formation_faults(const AuvfFormation *formation, size_t vehicle, uint32_t *faults);
+
+/**
+ * Write the agent's fault bits (`AUVF_FAULT_*` except `BROADCAST_LOST`,
+ * which only a formation can see) to `*faults`.
+ *
+ * # Safety
+ * `agent` must be a live handle, `faults` writable.
+ */
+AuvfStatus auvf_agent_faults(const AuvfAgent *agent, uint32_t *faults);
+
+/**
  * Create the formation controller of the paper's scenario with the
  * overrides of `config` (its `seed` seeds every agent's optimizer).
  *
@@ -510,7 +561,8 @@ AuvfStatus auvf_formation_vehicle_count(const AuvfFormation *formation, size_t *
  * and `rudder` are ignored) and its `n_contacts` sonar contacts.
  *
  * Errors: `NULL_PARAMETER`, `INVALID_PARAMETER` (index, non-finite value,
- * time going backwards; the agent keeps its previous measurement).
+ * time going backwards; the agent keeps its previous measurement, does not
+ * solve at the next [`auvf_formation_step`] and holds its last command).
  *
  * # Safety
  * `formation` must be a live handle, `state` valid, `contacts` NULL with
@@ -617,10 +669,13 @@ AuvfStatus auvf_agent_broadcast(const AuvfAgent *agent, AuvfBroadcast *out);
 
 /**
  * Plan this period with the formation's broadcasts (`n` of them, any order;
- * the agent's own and non-finite ones are ignored) and update the command.
+ * the agent's own is ignored) and update the command.
  *
- * Errors: `INVALID_STATE` before the first observation, `NUMERICAL` when the
- * solve fails (the last command is held).
+ * Errors: `INVALID_PARAMETER` for a broadcast with a non-finite value or
+ * `dt <= 0` (named in the message); `INVALID_STATE` before the first
+ * observation or when this period's observation was rejected;
+ * `NUMERICAL` when the solve fails. On every error the agent does not
+ * solve and holds its last good command.
  *
  * # Safety
  * `agent` must be a live handle; `broadcasts` NULL with `n == 0`, or `n` broadcasts.

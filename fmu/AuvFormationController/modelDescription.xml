@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AuvFormationController" guid="{162c42dc-962b-063e-93d7-ca0d4d2b8e1b}" description="Distributed MPC of an AUV formation (leader–follower, adaptive prediction window, MLoTFWA optimizer) with moving-obstacle avoidance" author="auv-formation contributors" version="0.1.0" copyright="auv-formation contributors" license="MIT OR Apache-2.0" generationTool="auv_formation 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AuvFormationController" guid="{b6798b55-d382-3201-c064-36b9d807a730}" description="Distributed MPC of an AUV formation (leader–follower, adaptive prediction window, MLoTFWA optimizer) with moving-obstacle avoidance" author="auv-formation contributors" version="0.1.0" copyright="auv-formation contributors" license="MIT OR Apache-2.0" generationTool="auv_formation 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AuvFormationController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -1919,6 +1919,30 @@
     <ScalarVariable name="fmu_state.history" valueReference="626" description="Keep the samples for fmi2GetFMUstate (restoring replays them); false: flat memory over any run length, and the FMU state cannot be saved once the controller has sampled" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
+    <ScalarVariable name="auv[1].faults" valueReference="627" description="Fault bits at the last sample: 1 broadcast lost, 2 leader lost (holding station), 4 actuator (motion does not follow the command), 8 solve failed, 16 input rejected, 32 avoiding a stale neighbour; 0 = none" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="auv[2].faults" valueReference="628" description="Fault bits at the last sample: 1 broadcast lost, 2 leader lost (holding station), 4 actuator (motion does not follow the command), 8 solve failed, 16 input rejected, 32 avoiding a stale neighbour; 0 = none" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="auv[3].faults" valueReference="629" description="Fault bits at the last sample: 1 broadcast lost, 2 leader lost (holding station), 4 actuator (motion does not follow the command), 8 solve failed, 16 input rejected, 32 avoiding a stale neighbour; 0 = none" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="auv[4].faults" valueReference="630" description="Fault bits at the last sample: 1 broadcast lost, 2 leader lost (holding station), 4 actuator (motion does not follow the command), 8 solve failed, 16 input rejected, 32 avoiding a stale neighbour; 0 = none" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="auv[5].faults" valueReference="631" description="Fault bits at the last sample: 1 broadcast lost, 2 leader lost (holding station), 4 actuator (motion does not follow the command), 8 solve failed, 16 input rejected, 32 avoiding a stale neighbour; 0 = none" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="auv[6].faults" valueReference="632" description="Fault bits at the last sample: 1 broadcast lost, 2 leader lost (holding station), 4 actuator (motion does not follow the command), 8 solve failed, 16 input rejected, 32 avoiding a stale neighbour; 0 = none" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="auv[7].faults" valueReference="633" description="Fault bits at the last sample: 1 broadcast lost, 2 leader lost (holding station), 4 actuator (motion does not follow the command), 8 solve failed, 16 input rejected, 32 avoiding a stale neighbour; 0 = none" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="auv[8].faults" valueReference="634" description="Fault bits at the last sample: 1 broadcast lost, 2 leader lost (holding station), 4 actuator (motion does not follow the command), 8 solve failed, 16 input rejected, 32 avoiding a stale neighbour; 0 = none" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -2067,6 +2091,14 @@
       <Unknown index="624" dependencies=""/>
       <Unknown index="625" dependencies=""/>
       <Unknown index="626" dependencies=""/>
+      <Unknown index="628" dependencies=""/>
+      <Unknown index="629" dependencies=""/>
+      <Unknown index="630" dependencies=""/>
+      <Unknown index="631" dependencies=""/>
+      <Unknown index="632" dependencies=""/>
+      <Unknown index="633" dependencies=""/>
+      <Unknown index="634" dependencies=""/>
+      <Unknown index="635" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -2214,6 +2246,14 @@
       <Unknown index="624"/>
       <Unknown index="625"/>
       <Unknown index="626"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,6 +1,8 @@
 //! `auv-formation simulate`: one closed-loop run of the plant and the DMPC
 //! formation, writing `trajectory.csv`, `summary.json`, `summary.md` and the
-//! figures of [`crate::plot`].
+//! figures of [`crate::plot`]; with faults reported (see
+//! [`crate::control::fault`]), also `faults.csv`: one row per change of a
+//! vehicle's fault set.
 
 use crate::config::control::WindowMode;
 use crate::config::Scenario;
@@ -205,6 +207,23 @@ pub fn write_outputs(dir: &Path, s: &Scenario, out: &RunOutput, plots: bool) -> 
         }
     }
     w.flush().map_err(|e| Error::io(&path, e))?;
+    if !out.fault_changes.is_empty() {
+        let path = dir.join("faults.csv");
+        let mut w = csv::Writer::from_path(&path).map_err(|e| csv_err(&path, e))?;
+        w.write_record(["t", "vehicle", "name", "bits", "faults"])
+            .map_err(|e| csv_err(&path, e))?;
+        for (t, i, f) in &out.fault_changes {
+            w.write_record([
+                format!("{t}"),
+                i.to_string(),
+                s.vehicles[*i].name.clone(),
+                f.bits().to_string(),
+                f.names().join("+"),
+            ])
+            .map_err(|e| csv_err(&path, e))?;
+        }
+        w.flush().map_err(|e| Error::io(&path, e))?;
+    }
     let path = dir.join("summary.json");
     let json = serde_json::to_string_pretty(&out.summary)
         .map_err(|e| Error::InvalidState(format!("cannot write JSON: {e}")))?;

@@ -221,19 +221,29 @@ unsafe fn contacts_in(
 
 /// Fault bit: the others hold only a stale broadcast of this vehicle (it
 /// stopped broadcasting).
-pub const AUVF_FAULT_BROADCAST_LOST: u32 = Faults::BROADCAST_LOST.bits();
+pub const AUVF_FAULT_BROADCAST_LOST: u32 = 1;
 /// Fault bit: (follower) the leader's broadcast is stale; holding station.
-pub const AUVF_FAULT_LEADER_LOST: u32 = Faults::LEADER_LOST.bits();
+pub const AUVF_FAULT_LEADER_LOST: u32 = 2;
 /// Fault bit: the vehicle does not move as commanded (stuck or saturated
 /// actuator), from the measured velocity against the applied command.
-pub const AUVF_FAULT_ACTUATOR: u32 = Faults::ACTUATOR.bits();
+pub const AUVF_FAULT_ACTUATOR: u32 = 4;
 /// Fault bit: the last solve failed; the last good command is held.
-pub const AUVF_FAULT_SOLVE_FAILED: u32 = Faults::SOLVE_FAILED.bits();
+pub const AUVF_FAULT_SOLVE_FAILED: u32 = 8;
 /// Fault bit: the last input was rejected (non-finite or out of order); the
 /// last good command is held.
-pub const AUVF_FAULT_INPUT_REJECTED: u32 = Faults::INPUT_REJECTED.bits();
+pub const AUVF_FAULT_INPUT_REJECTED: u32 = 16;
 /// Fault bit: the vehicle avoids a neighbour whose broadcast is stale.
-pub const AUVF_FAULT_NEIGHBOR_STALE: u32 = Faults::NEIGHBOR_STALE.bits();
+pub const AUVF_FAULT_NEIGHBOR_STALE: u32 = 32;
+
+const _: () = assert!(
+    AUVF_FAULT_BROADCAST_LOST == Faults::BROADCAST_LOST.bits()
+        && AUVF_FAULT_LEADER_LOST == Faults::LEADER_LOST.bits()
+        && AUVF_FAULT_ACTUATOR == Faults::ACTUATOR.bits()
+        && AUVF_FAULT_SOLVE_FAILED == Faults::SOLVE_FAILED.bits()
+        && AUVF_FAULT_INPUT_REJECTED == Faults::INPUT_REJECTED.bits()
+        && AUVF_FAULT_NEIGHBOR_STALE == Faults::NEIGHBOR_STALE.bits(),
+    "the C ABI's fault bits follow the controller's"
+);
 
 /// Write vehicle `vehicle`'s fault bits (`AUVF_FAULT_*`, 0 = none) after the
 /// last observation and step to `*faults`.
