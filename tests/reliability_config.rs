@@ -57,3 +57,23 @@ fn mutations_reach_validation() {
     );
     assert!(valid > 0, "every mutant fails validation");
 }
+
+#[test]
+fn the_fault_scenarios_are_the_paper_s_with_faults_only() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/faults");
+    let mut n = 0;
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let p = e.unwrap().path();
+        let mut s = auv_formation::config::Scenario::load(&p).unwrap();
+        assert!(!s.faults.is_empty(), "{} injects no fault", p.display());
+        s.faults = Default::default();
+        assert_eq!(
+            s,
+            auv_formation::config::Scenario::paper(),
+            "{}",
+            p.display()
+        );
+        n += 1;
+    }
+    assert_eq!(n, 3);
+}
