@@ -685,3 +685,63 @@ fn plant_fmu_refuses_a_non_finite_acceleration_and_keeps_the_last_good_one() {
     assert_eq!(twin.get_real(&pos, &mut b), Status::Ok);
     assert_eq!(a, b);
 }
+
+/// The measurement behind the actuator threshold (`docs/reliability.md`):
+/// the filtered residual of every vehicle in the paper's run, healthy and
+/// with F2's main thruster, bow lateral thruster or vertical rudder stuck
+/// from 60 s. Long: `cargo test --release --test reliability_faults --
+/// --ignored --nocapture`.
+#[test]
+#[ignore = "the paper's full run four times; a measurement, run by hand"]
+fn actuator_residuals_of_the_paper_run() {
+    let trace = |s: &Scenario, secs: f64| {
+        let mut f = build_formation(s, s.seed).unwrap();
+        let mut w = OceanWorld::new(s).unwrap();
+        let dt = s.simulation.control_period;
+        let sub = (dt / s.simulation.plant_step).round() as usize;
+        let n = w.vehicle_count();
+        let (mut worst, mut first) = (vec![0.0f64; n], vec![None; n]);
+        let mut contacts = Vec::new();
+        for k in 0..(secs / dt) as usize {
+            let t = k as f64 * dt;
+            for i in 0..n {
+                let st = w.state(i);
+                w.contacts(i, &mut contacts);
+                f.observe(i, t, st, &contacts).unwrap();
+                let m = f.actuator_monitor(i).unwrap();
+                if t > 5.0 {
+                    worst[i] = worst[i].max(m.residual());
+                }
+                if m.faulty() && first[i].is_none() {
+                    first[i] = Some(t);
+                }
+            }
+            let _ = f.step();
+            for i in 0..n {
+                w.set_command(i, f.command(i).unwrap()).unwrap();
+            }
+            for _ in 0..sub {
+                w.advance(dt / sub as f64).unwrap();
+            }
+        }
+        (worst, first)
+    };
+    let (healthy, first) = trace(&Scenario::paper(), 300.0);
+    println!("healthy: largest residual after 5 s {healthy:?}, flagged {first:?}");
+    assert!(first.iter().all(|f| f.is_none()));
+    for (act, value) in [
+        (ActuatorName::Main, 0.0),
+        (ActuatorName::LateralBow, 0.0),
+        (ActuatorName::RudderVertical, 15.0),
+    ] {
+        let mut s = Scenario::paper();
+        s.faults.stuck_actuator.push(StuckActuator {
+            vehicle: 2,
+            actuator: act,
+            from: 60.0,
+            value,
+        });
+        let (r, first) = trace(&s, 150.0);
+        println!("{act:?} stuck at {value}: largest residual {r:?}, flagged {first:?}");
+    }
+}
