@@ -171,7 +171,13 @@ fn cycles(which: Which, n: u64, warmup: u64) -> (u64, u64, f64) {
     (warm, rss_kib(), t0.elapsed().as_secs_f64())
 }
 
+/// VmRSS is per process and the test harness runs tests on parallel threads:
+/// every measurement holds this lock, so no other test loads libraries or
+/// allocates while one is measured.
+static MEASURE: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 fn check_controller(periods: u64, warmup: u64, bound_kib: u64) {
+    let _one = MEASURE.lock().unwrap_or_else(|e| e.into_inner());
     let s = controller_soak(periods, warmup);
     let growth = s.rss_end.saturating_sub(s.rss_warm);
     println!(
@@ -188,6 +194,7 @@ fn check_controller(periods: u64, warmup: u64, bound_kib: u64) {
 }
 
 fn check_cycles(n: u64, warmup: u64, bound_kib: u64) {
+    let _one = MEASURE.lock().unwrap_or_else(|e| e.into_inner());
     for which in [Which::Plant, Which::Controller] {
         let (warm, end, secs) = cycles(which, n, warmup);
         let growth = end.saturating_sub(warm);
