@@ -726,7 +726,7 @@ fn actuator_residuals_of_the_paper_run() {
         }
         (worst, first)
     };
-    let (healthy, first) = trace(&Scenario::paper(), 300.0);
+    let (healthy, first) = trace(&Scenario::paper(), 400.0);
     println!("healthy: largest residual after 5 s {healthy:?}, flagged {first:?}");
     assert!(first.iter().all(|f| f.is_none()));
     for (act, value) in [

@@ -113,8 +113,9 @@ impl std::ops::BitOrAssign for Faults {
 /// Time constant of the actuator residual's low-pass filter, s.
 pub const ACTUATOR_TIME_CONSTANT: f64 = 5.0;
 /// Filtered residual (in units of the acceleration bound times T) above
-/// which the actuator fault is raised.
-pub const ACTUATOR_THRESHOLD: f64 = 0.5;
+/// which the actuator fault is raised: measured healthy maximum 0.72 on the
+/// paper's run, stuck thrusters 1.38–1.68 (`docs/reliability.md`).
+pub const ACTUATOR_THRESHOLD: f64 = 0.9;
 
 /// The actuator-fault detector of one vehicle.
 #[derive(Debug, Clone)]
@@ -212,10 +213,11 @@ mod tests {
         let (mut v_ok, v_stuck) = (0.0, 0.0);
         for k in 0..100 {
             let t = 0.5 * k as f64;
-            let cmd = [0.2, 0.0, 0.0, 0.0, 0.0];
+            // a full-scale command ignored gives a residual of 1
+            let cmd = [0.3, 0.0, 0.0, 0.0, 0.0];
             ok.observe(t, &at([v_ok, 0.0, 0.0, 0.0, 0.0]), cmd);
             stuck.observe(t, &at([v_stuck, 0.0, 0.0, 0.0, 0.0]), cmd);
-            v_ok = (v_ok + 0.5 * 0.2f64).min(2.0);
+            v_ok = (v_ok + 0.5 * 0.3f64).min(2.0);
         }
         assert!(!ok.faulty() && ok.residual() < 1e-9, "{}", ok.residual());
         assert!(stuck.faulty(), "{}", stuck.residual());
