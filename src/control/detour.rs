@@ -304,4 +304,53 @@ mod tests {
         q.update(0.0, &[o]);
         assert_eq!(q.offset(100.0), [0.0; 3]);
     }
+    #[test]
+    fn costs_choose_the_side_and_the_footprint_grows_the_way_round() {
+        let o = DetourObstacle {
+            track: 0,
+            center: [80.0, 0.0, -100.0],
+            clear: 40.0,
+        };
+        // vertical metres dear: the way round is lateral
+        let mut p = DetourPlanner::with_costs(
+            [0.0, 0.0, -100.0],
+            [1.0, 0.0, 0.0],
+            1000.0,
+            50.0,
+            [1.0, 4.0],
+            [0.0; 4],
+        );
+        p.update(0.0, &[o]);
+        let d = p.offset(80.0);
+        assert!(
+            d[2].abs() < 1e-9 && (d[1].abs() - 40.0).abs() < 1e-9,
+            "{d:?}"
+        );
+        // the formation's 20 m on each side: the way round grows by 20 m
+        let f = p.footprint_of(&[[-20.0, 20.0, 0.0], [-20.0, -20.0, 0.0], [0.0; 3]]);
+        assert_eq!(f, [20.0, 20.0, 0.0, 0.0]);
+        p.set_footprint(f);
+        p.update(0.0, &[o]);
+        let d = p.offset(80.0);
+        assert!((d[1].abs() - 60.0).abs() < 1e-9, "{d:?}");
+        // and the fade near the goal starts early enough for the return rate
+        let mut q = DetourPlanner::with_costs(
+            [0.0, 0.0, -100.0],
+            [1.0, 0.0, 0.0],
+            200.0,
+            50.0,
+            [1.0, 4.0],
+            [0.0; 4],
+        );
+        q.set_fade_slope(0.5);
+        let near = DetourObstacle {
+            track: 1,
+            center: [140.0, 0.0, -100.0],
+            clear: 40.0,
+        };
+        q.update(0.0, &[near]);
+        // fade length 40 / 0.5 = 80 m: at 40 m before the end, half faded
+        let d = q.offset(160.0);
+        assert!((d[1].abs() - 20.0).abs() < 1e-6, "{d:?}");
+    }
 }

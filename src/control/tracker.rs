@@ -347,4 +347,82 @@ mod tests {
         tr.update(cfg.track_timeout + 2.0, [1000.0, 0.0, 0.0], &[]);
         assert!(tr.tracks().is_empty());
     }
+    fn lost_track(cfg: &ControlConfig, at: [f64; 3]) -> Tracker {
+        // seen once at t = 0, then not any more
+        let mut tr = Tracker::new(cfg);
+        tr.update(
+            0.0,
+            [0.0, 0.0, -100.0],
+            &[Observation {
+                position: at,
+                radius: 10.0,
+            }],
+        );
+        tr
+    }
+
+    #[test]
+    fn uncertainty_grows_at_the_rate_and_resets_when_seen() {
+        let cfg = ControlConfig::default();
+        let mut tr = lost_track(&cfg, [100.0, 0.0, -100.0]);
+        tr.update(30.0, [0.0, 0.0, -100.0], &[]);
+        let k = tr.tracks()[0];
+        let u = k.uncertainty_at(30.0, cfg.track_inflation_rate, cfg.track_inflation_max);
+        assert!((u - 30.0 * cfg.track_inflation_rate).abs() < 1e-12, "{u}");
+        assert_eq!(
+            k.uncertainty_at(1e6, cfg.track_inflation_rate, cfg.track_inflation_max),
+            cfg.track_inflation_max
+        );
+        tr.update(
+            31.0,
+            [0.0, 0.0, -100.0],
+            &[Observation {
+                position: [101.0, 0.0, -100.0],
+                radius: 10.0,
+            }],
+        );
+        let k = tr.tracks()[0];
+        assert_eq!(
+            k.uncertainty_at(31.0, cfg.track_inflation_rate, cfg.track_inflation_max),
+            0.0
+        );
+    }
+
+    #[test]
+    fn a_track_missing_where_the_sonar_looks_is_moved_and_shrunk() {
+        let cfg = ControlConfig::default();
+        let sonar = crate::plant::sonar::Sonar::new(&crate::config::SonarConfig::default());
+        let own = [0.0, 0.0, -100.0];
+        let (rate, max) = (cfg.track_inflation_rate, cfg.track_inflation_max);
+        let ahead = View {
+            sonar: &sonar,
+            psi: 0.0,
+        };
+        // 10 m off the cone's axis, 50 s unseen: of its 15 m ball only the
+        // outermost sample lies outside what the sonar would have seen;
+        // nothing detected, so the track becomes the ball around that sample
+        let mut tr = lost_track(&cfg, [50.0, 10.0, -100.0]);
+        tr.update_with_view(50.0, own, Some(ahead), &[]);
+        let k = tr.tracks()[0];
+        let u = k.uncertainty_at(50.0, rate, max);
+        assert!(u < 50.0 * rate, "uncertainty {u} not reduced");
+        assert!(k.predict(50.0)[1] > 10.0, "{:?}", k.predict(50.0));
+        // looking the other way, the track is left alone
+        let mut away = lost_track(&cfg, [50.0, 10.0, -100.0]);
+        let behind = View {
+            sonar: &sonar,
+            psi: std::f64::consts::PI,
+        };
+        away.update_with_view(50.0, own, Some(behind), &[]);
+        let k = away.tracks()[0];
+        assert_eq!(k.predict(50.0), [50.0, 10.0, -100.0]);
+        assert!((k.uncertainty_at(50.0, rate, max) - 50.0 * rate).abs() < 1e-12);
+        // the whole ball in view and nothing there: the obstacle broke the
+        // speed bound; the track is kept as it was (documented choice)
+        let mut all = lost_track(&cfg, [100.0, 0.0, -100.0]);
+        all.update_with_view(30.0, own, Some(ahead), &[]);
+        let k = all.tracks()[0];
+        assert_eq!(k.predict(30.0), [100.0, 0.0, -100.0]);
+        assert!((k.uncertainty_at(30.0, rate, max) - 30.0 * rate).abs() < 1e-12);
+    }
 }
