@@ -260,8 +260,9 @@ impl Agent {
         };
         let yaw = dir[1].atan2(dir[0]);
         let (sy, cy) = yaw.sin_cos();
-        let o = v.offset;
-        let offset = [o[0] * cy - o[1] * sy, o[0] * sy + o[1] * cy, o[2]];
+        // formation offsets are given in the path frame (x along the line)
+        let to_earth = |o: [f64; 3]| [o[0] * cy - o[1] * sy, o[0] * sy + o[1] * cy, o[2]];
+        let offset = to_earth(v.offset);
         let p_list: Vec<usize> = match cfg.window {
             WindowMode::Adaptive => (1..=cfg.p_max).collect(),
             WindowMode::Fixed => vec![cfg.fixed_window],
@@ -293,10 +294,7 @@ impl Agent {
             let offsets: Vec<[f64; 3]> = scenario
                 .vehicles
                 .iter()
-                .map(|v| {
-                    let o = v.offset;
-                    [o[0] * cy - o[1] * sy, o[0] * sy + o[1] * cy, o[2]]
-                })
+                .map(|v| to_earth(v.offset))
                 .collect();
             let f = detour.footprint_of(&offsets);
             detour.set_footprint(f);
@@ -595,8 +593,7 @@ impl Agent {
             if dist(c, pos) - tr.radius > reach {
                 continue;
             }
-            let margin = cfg.obstacle_margin
-                + tr.uncertainty_at(t, cfg.track_inflation_rate, cfg.track_inflation_max);
+            let margin = cfg.obstacle_margin + self.tracker.uncertainty(tr, t);
             prob.obstacles.push(ObstacleTerm {
                 center: c,
                 velocity: tr.velocity,
@@ -657,11 +654,7 @@ impl Agent {
                             + cfg.obstacle_margin
                             + cfg.detour_clearance
                             + if cfg.track_reachable_set {
-                                tr.uncertainty_at(
-                                    t,
-                                    cfg.track_inflation_rate,
-                                    cfg.track_inflation_max,
-                                )
+                                self.tracker.uncertainty(tr, t)
                             } else {
                                 0.0
                             },
@@ -761,7 +754,7 @@ impl Agent {
             if own[0].hypot(own[1]) < LOOK_SPEED && ref_speed < LOOK_SPEED {
                 let mut nearest: Option<(f64, [f64; 3])> = None;
                 for tr in self.tracker.tracks() {
-                    let u = tr.uncertainty_at(t, cfg.track_inflation_rate, cfg.track_inflation_max);
+                    let u = self.tracker.uncertainty(tr, t);
                     if u < LOOK_UNCERTAINTY {
                         continue;
                     }

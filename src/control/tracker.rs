@@ -112,6 +112,12 @@ impl Tracker {
         &self.tracks
     }
 
+    /// The uncertainty radius of `track` at time `t` with this tracker's
+    /// growth rate and cap (`track_inflation_rate`, `track_inflation_max`).
+    pub fn uncertainty(&self, track: &Track, t: f64) -> f64 {
+        track.uncertainty_at(t, self.rate, self.max_uncertainty)
+    }
+
     /// Incorporate the contacts seen at time `t` by a vehicle at `own`
     /// (non-finite contacts are ignored). A track is dropped once it has not
     /// been seen for `track_timeout` *and* its predicted sphere is more than
