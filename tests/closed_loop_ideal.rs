@@ -141,3 +141,60 @@ fn same_seed_same_summary_and_threads_do_not_matter() {
     let d = fly(&s, 12, &opts, 1);
     assert_ne!(strip(&a), strip(&d), "another seed, another run");
 }
+
+/// Leader yaw over a recorded run: (min, max), degrees.
+fn leader_yaw_range(out: &RunOutput) -> (f64, f64) {
+    out.records
+        .iter()
+        .map(|r| r.vehicles[0].eta[4].to_degrees())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+            (lo.min(y), hi.max(y))
+        })
+}
+
+#[test]
+fn leader_sweeps_its_heading_near_the_goal_and_still_arrives() {
+    let mut s = short_open_water();
+    s.goal.position = [60.0, 0.0, -100.0];
+    s.simulation.duration = 120.0;
+    let opts = RunOptions {
+        record: true,
+        ..RunOptions::default()
+    };
+    // the whole 60 m path lies within the default scan distance
+    let on = fly(&s, 3, &opts, 1);
+    let (lo, hi) = leader_yaw_range(&on);
+    assert!(
+        lo < -25.0 && hi > 25.0,
+        "sweep of ±{}° expected, yaw spanned {lo:.1}..{hi:.1}°",
+        s.controller.scan_amplitude_deg
+    );
+    assert_eq!(on.summary.danger_entries, 0, "{:?}", on.summary);
+    assert!(on.summary.goal_reached, "{:?}", on.summary);
+    // the sweep is slow: no yaw step beyond the sweep's own rate and the
+    // turn the formation needs (2 × the peak rate per period)
+    let dt = s.simulation.control_period;
+    let max_step = on
+        .records
+        .windows(2)
+        .map(|w| {
+            (w[1].vehicles[0].eta[4] - w[0].vehicles[0].eta[4])
+                .abs()
+                .to_degrees()
+        })
+        .fold(0.0, f64::max);
+    assert!(
+        max_step < 2.0 * s.controller.scan_rate_deg * dt,
+        "yaw step {max_step:.2}° per period"
+    );
+
+    let mut off = s.clone();
+    off.controller.scan_distance = 0.0;
+    let out = fly(&off, 3, &opts, 1);
+    let (lo, hi) = leader_yaw_range(&out);
+    assert!(
+        lo > -5.0 && hi < 5.0,
+        "without the sweep the leader looks along the line, yaw {lo:.1}..{hi:.1}°"
+    );
+    assert!(out.summary.goal_reached, "{:?}", out.summary);
+}

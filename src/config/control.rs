@@ -100,6 +100,20 @@ pub struct ControlConfig {
     /// reference velocity (look where you go) instead of the straight line
     /// to the goal; followers copy the leader's broadcast attitude.
     pub heading_along_motion: bool,
+    /// Within this remaining path length of the goal the leader sweeps its
+    /// heading about its direction of motion (and, holding at the goal, all
+    /// round), so the forward sonar covers the goal's surroundings, where an
+    /// obstacle drifting in from the side would otherwise go unseen; m,
+    /// 0 = off. Followers copy the leader's attitude, so they sweep too.
+    pub scan_distance: f64,
+    /// Half-width of the sweep while moving, degrees.
+    pub scan_amplitude_deg: f64,
+    /// Half-width of the sweep while holding at the goal, degrees (180 =
+    /// all round).
+    pub scan_hold_amplitude_deg: f64,
+    /// Peak yaw rate of the sweep, degrees per second (the yaw-rate limit of
+    /// Table 5 is 20).
+    pub scan_rate_deg: f64,
     /// Fastest change of the leader's reference displacement, m/s.
     pub detour_rate: f64,
     /// Static safety margin added to every obstacle danger zone, m.
@@ -185,6 +199,10 @@ impl Default for ControlConfig {
             detour_vertical_cost: 4.0,
             detour_footprint: true,
             heading_along_motion: true,
+            scan_distance: 100.0,
+            scan_amplitude_deg: 45.0,
+            scan_hold_amplitude_deg: 180.0,
+            scan_rate_deg: 6.0,
             detour_rate: 0.6,
             obstacle_margin: 3.0,
             vehicle_margin: 1.0,
@@ -287,6 +305,21 @@ impl ControlConfig {
                 return Err(Error::config(f, "must lie in (0, 1]"));
             }
         }
+        self.scan_distance
+            .non_negative("controller.scan_distance")?;
+        for (v, f) in [
+            (self.scan_amplitude_deg, "controller.scan_amplitude_deg"),
+            (
+                self.scan_hold_amplitude_deg,
+                "controller.scan_hold_amplitude_deg",
+            ),
+        ] {
+            v.non_negative(f)?;
+            if v > 180.0 {
+                return Err(Error::config(f, "must lie in [0, 180]"));
+            }
+        }
+        self.scan_rate_deg.positive("controller.scan_rate_deg")?;
         self.track_inflation_rate
             .non_negative("controller.track_inflation_rate")?;
         self.track_inflation_max

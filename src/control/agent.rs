@@ -39,6 +39,11 @@ const HEADING_REF_DISTANCE: f64 = 3.0;
 /// looks towards the slot instead of copying the leader's heading, m.
 const FOLLOWER_HEADING_DISTANCE: f64 = 10.0;
 
+/// The heading sweep near the goal advances its phase as if its half-width
+/// were at least this, rad, so a sweep that is fading in or out does not
+/// jitter.
+const SCAN_MIN_AMPLITUDE: f64 = 0.17;
+
 /// With `heading_along_motion`, a vehicle slower than this (and asked to be)
 /// turns to look at a lost track, m/s ...
 const LOOK_SPEED: f64 = 0.4;
@@ -181,6 +186,10 @@ pub struct Agent {
     detour: DetourPlanner,
     detour_obstacles: Vec<DetourObstacle>,
     displacement: [f64; 3],
+    /// Phase of the heading sweep near the goal, rad.
+    scan_phase: f64,
+    /// Current half-width of that sweep, rad.
+    scan_amp: f64,
     optimizers: Vec<Box<dyn Optimizer>>,
     limits: Limits,
     rng: Rng,
@@ -319,6 +328,8 @@ impl Agent {
             detour,
             detour_obstacles: Vec::with_capacity(16),
             displacement: [0.0; 3],
+            scan_phase: 0.0,
+            scan_amp: 0.0,
             optimizers,
             limits,
             rng: crate::optim::rng_from_seed(seed),
@@ -678,6 +689,25 @@ impl Agent {
                 } else {
                     0.0
                 };
+                // near the goal, sweep the heading (see `scan_distance`)
+                let scan_on = cfg.heading_along_motion
+                    && cfg.scan_distance > 0.0
+                    && path_len - s_now < cfg.scan_distance;
+                let scan_target = match (scan_on, self.s_ref >= path_len) {
+                    (false, _) => 0.0,
+                    (true, false) => cfg.scan_amplitude_deg.to_radians(),
+                    (true, true) => cfg.scan_hold_amplitude_deg.to_radians(),
+                };
+                let scan_rate = cfg.scan_rate_deg.to_radians();
+                // the half-width changes no faster than the sweep itself
+                self.scan_amp +=
+                    (scan_target - self.scan_amp).clamp(-scan_rate * dt, scan_rate * dt);
+                let scan_speed = scan_rate / self.scan_amp.max(SCAN_MIN_AMPLITUDE);
+                if self.scan_amp > 0.0 {
+                    self.scan_phase = (self.scan_phase + scan_speed * dt) % std::f64::consts::TAU;
+                } else {
+                    self.scan_phase = 0.0;
+                }
                 let mut prev = self.displacement;
                 for j in 0..p {
                     let s = self.s_ref + cfg.nominal_speed * dt * (j + 1) as f64;
@@ -705,7 +735,9 @@ impl Agent {
                     } else {
                         self.path_yaw
                     };
-                    prob.ref_att[j] = [0.0, yaw];
+                    let sweep =
+                        self.scan_amp * (self.scan_phase + scan_speed * dt * (j + 1) as f64).sin();
+                    prob.ref_att[j] = [0.0, yaw + sweep];
                 }
             }
             Role::Follower => match leader_bc {
