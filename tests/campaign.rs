@@ -5,8 +5,8 @@
 //! row — in process and through `auv-formation simulate`.
 
 use auv_formation::campaign::{
-    self, check_feasible, collisions, goal_slots, scenario_seed, CampaignOptions, Distributions,
-    Row, CSV_COLUMNS,
+    self, check_feasible, collisions, goal_slots, scenario_seed, CampaignOptions, CampaignSummary,
+    Distributions, Row, CSV_COLUMNS,
 };
 use auv_formation::cli::simulate::{apply_overrides, simulate};
 use auv_formation::config::{CurrentKind, ObstacleMotion, Role, Scenario};
@@ -294,4 +294,58 @@ fn small_campaign_threads_csv_and_replay() {
         "{iae} vs {}",
         row.iae
     );
+}
+
+#[test]
+fn a_miss_with_the_goal_inside_a_danger_zone_is_reported_as_blocked() {
+    let dir = tempfile::tempdir().unwrap();
+    let opts = options(dir.path(), 1);
+    let s = opts.scenario(0).unwrap();
+    let base = Row {
+        id: 0,
+        seed: s.seed,
+        vehicles: s.vehicles.len(),
+        obstacles: s.obstacles.len(),
+        danger_entries: 0,
+        collisions: 0,
+        goal_reached: false,
+        iae: 1.0,
+        tc_max: 0.01,
+        goal_danger_margin: -4.5,
+        error: None,
+    };
+    assert!(base.goal_blocked() && base.failed());
+    let toml = campaign::failure_toml(&opts, &base, &s).unwrap();
+    assert!(
+        toml.contains("blocked: at the end the goal lay 4.50 m inside"),
+        "{toml}"
+    );
+    // outside every zone, or unknown, or reached: not blocked
+    for r in [
+        Row {
+            goal_danger_margin: 3.0,
+            ..base.clone()
+        },
+        Row {
+            goal_danger_margin: f64::NAN,
+            ..base.clone()
+        },
+        Row {
+            goal_reached: true,
+            ..base.clone()
+        },
+    ] {
+        assert!(!r.goal_blocked(), "{r:?}");
+    }
+    let plain = Row {
+        goal_danger_margin: 3.0,
+        ..base.clone()
+    };
+    let toml = campaign::failure_toml(&opts, &plain, &s).unwrap();
+    assert!(toml.contains(": goal not reached."), "{toml}");
+    let sum = CampaignSummary::of(&opts, &[base, plain], 1.0);
+    assert_eq!((sum.goal_reached, sum.goal_blocked), (0, 1));
+    assert!(sum
+        .markdown()
+        .contains("| goal missed, blocked (the goal inside a danger zone at the end) | 1 |"));
 }

@@ -114,12 +114,23 @@ pub struct Row {
     pub iae: f64,
     /// Largest Tc of any solve (wall time; NaN after a run error).
     pub tc_max: f64,
+    /// Distance from the goal to the nearest obstacle danger-zone boundary
+    /// at the end of the run, m (negative: the goal lay inside a zone, so a
+    /// miss was blocked; NaN when unknown; not a CSV column).
+    #[serde(skip)]
+    pub goal_danger_margin: f64,
     /// The run error, if the run failed (not a CSV column).
     #[serde(skip)]
     pub error: Option<String>,
 }
 
 impl Row {
+    /// Whether the goal was missed with the goal itself inside an obstacle's
+    /// danger zone at the end of the run (the way was blocked).
+    pub fn goal_blocked(&self) -> bool {
+        !self.goal_reached && self.goal_danger_margin < 0.0
+    }
+
     /// Whether the scenario failed (entry, collision, goal missed or error).
     pub fn failed(&self) -> bool {
         self.danger_entries > 0 || self.collisions > 0 || !self.goal_reached || self.error.is_some()
@@ -165,6 +176,7 @@ pub fn row_of(id: u64, s: &Scenario, m: &Summary, collision_distance: f64) -> Ro
         goal_reached: m.goal_reached,
         iae: m.iae,
         tc_max: m.tc_max,
+        goal_danger_margin: f64::NAN,
         error: None,
     }
 }
@@ -173,7 +185,10 @@ pub fn row_of(id: u64, s: &Scenario, m: &Summary, collision_distance: f64) -> Ro
 /// (plant world, no record) and make its row.
 pub fn run_scenario(id: u64, s: &Scenario, collision_distance: f64) -> Row {
     match crate::cli::simulate::simulate(s, "plant", false, false) {
-        Ok(out) => row_of(id, s, &out.summary, collision_distance),
+        Ok(out) => Row {
+            goal_danger_margin: out.goal_danger_margin,
+            ..row_of(id, s, &out.summary, collision_distance)
+        },
         Err(e) => Row {
             id,
             seed: s.seed,
@@ -184,6 +199,7 @@ pub fn run_scenario(id: u64, s: &Scenario, collision_distance: f64) -> Row {
             goal_reached: false,
             iae: f64::NAN,
             tc_max: f64::NAN,
+            goal_danger_margin: f64::NAN,
             error: Some(e.to_string()),
         },
     }
@@ -214,6 +230,9 @@ pub struct CampaignSummary {
     pub goal_reached: usize,
     /// The same, percent of the scenarios.
     pub goal_reached_percent: f64,
+    /// Scenarios that missed the goal with the goal inside an obstacle's
+    /// danger zone at the end (blocked).
+    pub goal_blocked: usize,
     /// Mean IAE over the scenarios that ran, m.
     pub iae_mean: f64,
     /// Largest Tc of the campaign.
@@ -243,6 +262,7 @@ impl CampaignSummary {
             scenarios_with_collisions: rows.iter().filter(|r| r.collisions > 0).count(),
             goal_reached: goal,
             goal_reached_percent: 100.0 * goal as f64 / rows.len().max(1) as f64,
+            goal_blocked: rows.iter().filter(|r| r.goal_blocked()).count(),
             iae_mean: ran.iter().map(|r| r.iae).sum::<f64>() / ran.len().max(1) as f64,
             tc_max: ran.iter().map(|r| r.tc_max).fold(0.0, f64::max),
             failures: rows.iter().filter(|r| r.failed()).map(|r| r.id).collect(),
@@ -281,6 +301,10 @@ impl CampaignSummary {
         t += &format!(
             "| goal reached | {} of {} ({:.1} %) |\n",
             self.goal_reached, self.scenarios, self.goal_reached_percent
+        );
+        t += &format!(
+            "| goal missed, blocked (the goal inside a danger zone at the end) | {} |\n",
+            self.goal_blocked
         );
         t += &format!("| mean IAE (m) | {:.3} |\n", self.iae_mean);
         t += &format!("| Tc max (wall time) | {:.4} |\n", self.tc_max);
@@ -335,7 +359,12 @@ pub fn failure_toml(opts: &CampaignOptions, row: &Row, s: &Scenario) -> Result<S
     if row.collisions > 0 {
         why.push(format!("{} collisions", row.collisions));
     }
-    if !row.goal_reached {
+    if row.goal_blocked() {
+        why.push(format!(
+            "goal not reached (blocked: at the end the goal lay {:.2} m inside an obstacle's danger zone)",
+            -row.goal_danger_margin
+        ));
+    } else if !row.goal_reached {
         why.push("goal not reached".to_string());
     }
     if let Some(e) = &row.error {
