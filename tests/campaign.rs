@@ -123,6 +123,18 @@ proptest! {
 }
 
 #[test]
+fn a_world_without_room_for_every_obstacle_keeps_those_placed() {
+    // found by the property test above: the obstacle stage of this seed runs
+    // out of draws before placing all it drew the count for
+    let d = Distributions::default();
+    let s = d.generate(731_729_732).unwrap();
+    assert!(s.obstacles.len() >= d.obstacles[0] && s.obstacles.len() <= d.obstacles[1]);
+    check_feasible(&d, &s).unwrap();
+    assert_feasible(&s);
+    assert_eq!(s, d.generate(731_729_732).unwrap());
+}
+
+#[test]
 fn feasibility_check_rejects_blocked_start_and_goal() {
     let d = Distributions::default();
     let good = d.generate(5).unwrap();

@@ -117,7 +117,8 @@ impl Default for Distributions {
 }
 
 /// Most attempts of one rejection stage before the generator gives up (it
-/// never does for the default distributions: the test suite checks that).
+/// never does for the default distributions: the test suite checks that; an
+/// obstacle stage that runs out keeps the obstacles placed, see below).
 const MAX_TRIES: usize = 10_000;
 
 fn uniform(rng: &mut Rng, r: [f64; 2]) -> f64 {
@@ -235,6 +236,12 @@ impl Distributions {
         while s.obstacles.len() < m {
             tries += 1;
             if tries > MAX_TRIES {
+                // a short path past a wide formation may have no room for m
+                // obstacles clear of every start and goal slot: keep those
+                // placed once there are at least the fewest allowed
+                if s.obstacles.len() >= self.obstacles[0] {
+                    break;
+                }
                 return Err(gave_up("obstacle", seed));
             }
             let along = uniform(&mut rng, self.obstacle_along) * path_len;
