@@ -3,7 +3,7 @@
 //! are handled safely, runs are deterministic and threads do not change
 //! results.
 
-use auv_formation::config::{ObstacleConfig, ObstacleMotion, Scenario};
+use auv_formation::config::{ObstacleConfig, Scenario};
 use auv_formation::control::closed_loop::{
     build_formation, run, IdealWorld, RunOptions, RunOutput,
 };
@@ -67,16 +67,7 @@ fn converges_to_formation_without_obstacles() {
 #[test]
 fn obstacle_on_path_is_avoided() {
     let mut s = light(Scenario::paper());
-    s.obstacles = vec![ObstacleConfig {
-        name: "O".into(),
-        center: [70.0, 2.0, -100.0],
-        radius: 10.0,
-        motion: ObstacleMotion::Static,
-        velocity: [0.0; 3],
-        max_horizontal_speed: 0.3,
-        max_vertical_speed: 0.03,
-        accel_std: 0.0,
-    }];
+    s.obstacles = vec![ObstacleConfig::fixed("O", [70.0, 2.0, -100.0], 10.0)];
     s.goal.position = [130.0, 0.0, -100.0];
     // the way round clears the formation's whole width (≈ 58 m to the side)
     // and the goal lies only 60 m past the obstacle, so the leader returns to

@@ -1,9 +1,7 @@
 //! Sonar geometry (Eq. 6): just inside / just outside each boundary of the
 //! cone, behind the vehicle, beyond range, for both detection rules.
 
-use auv_formation::config::{
-    CurrentKind, ObstacleConfig, ObstacleMotion, Scenario, SonarConfig, SonarDetection,
-};
+use auv_formation::config::{CurrentKind, ObstacleConfig, Scenario, SonarConfig, SonarDetection};
 use auv_formation::plant::{Contact, Ocean, Sonar};
 
 const PSI: f64 = 0.5; // a non-trivial heading, rad
@@ -123,16 +121,7 @@ fn ocean_reports_contacts_without_identity() {
     sc.vehicles[0].position = P;
     sc.vehicles[0].yaw_deg = PSI.to_degrees();
     sc.current.kind = CurrentKind::None;
-    let mk = |name: &str, m: [f64; 3], radius: f64| ObstacleConfig {
-        name: name.into(),
-        center: earth(m),
-        radius,
-        motion: ObstacleMotion::Static,
-        velocity: [0.0; 3],
-        max_horizontal_speed: 0.3,
-        max_vertical_speed: 0.03,
-        accel_std: 0.02,
-    };
+    let mk = |name: &str, m: [f64; 3], radius: f64| ObstacleConfig::fixed(name, earth(m), radius);
     sc.obstacles = vec![
         mk("ahead-left", polar(60.0, 10.0, 5.0), 5.0),
         mk("behind", [-60.0, 0.0, 0.0], 5.0),

@@ -16,7 +16,7 @@
 #![allow(unsafe_code)]
 
 use auv_formation::config::faults::{ActuatorName, BroadcastLoss, StuckActuator};
-use auv_formation::config::{ObstacleConfig, ObstacleMotion, Scenario};
+use auv_formation::config::{ObstacleConfig, Scenario};
 use auv_formation::control::closed_loop::{
     build_formation, run, OceanWorld, RunOptions, RunOutput, World,
 };
@@ -135,16 +135,7 @@ fn a_stuck_main_thruster_is_reported_and_the_others_stay_clear() {
 fn a_sonar_that_drops_half_its_contacts_still_avoids_the_obstacle() {
     let mut s = open_water();
     s.vehicles.truncate(3);
-    s.obstacles = vec![ObstacleConfig {
-        name: "O".into(),
-        center: [75.0, 2.0, -100.0],
-        radius: 8.0,
-        motion: ObstacleMotion::Static,
-        velocity: [0.0; 3],
-        max_horizontal_speed: 0.3,
-        max_vertical_speed: 0.03,
-        accel_std: 0.0,
-    }];
+    s.obstacles = vec![ObstacleConfig::fixed("O", [75.0, 2.0, -100.0], 8.0)];
     s.goal.position = [140.0, 0.0, -100.0];
     s.simulation.duration = 110.0;
     s.faults.sonar_dropout = 0.5;

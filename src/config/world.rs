@@ -387,6 +387,21 @@ fn default_accel_std() -> f64 {
 }
 
 impl ObstacleConfig {
+    /// A static obstacle of `radius` m at `center` (the speed bounds are
+    /// Table 4's, unused while it stands still).
+    pub fn fixed(name: &str, center: [f64; 3], radius: f64) -> Self {
+        ObstacleConfig {
+            name: name.into(),
+            center,
+            radius,
+            motion: ObstacleMotion::Static,
+            velocity: [0.0; 3],
+            max_horizontal_speed: 0.3,
+            max_vertical_speed: 0.03,
+            accel_std: 0.0,
+        }
+    }
+
     /// Check the values.
     ///
     /// # Errors
