@@ -111,9 +111,11 @@ def fmt(x):
 
 
 def run(plant_fmu=DEFAULT_PLANT, controller_fmu=DEFAULT_CONTROLLER, out=None, scenario=None, seed=None,
-        duration=None, plots=True, record=True):
+        duration=None, plots=True, record=True, controller_params=None):
     """Run the co-simulation; returns (summary dict, wall seconds of the stepping loop).
-    Writes trajectory.csv, summary.json (and figures) into `out` if given."""
+    Writes trajectory.csv, summary.json (and figures) into `out` if given.
+    `controller_params` sets more controller parameters by name (e.g. its own
+    `seed`, which leaves the plant's world unchanged)."""
     preload = None
     if out is not None and plots:
         # matplotlib's import (~0.7 s) overlaps the stepping, which runs in the
@@ -136,6 +138,7 @@ def run(plant_fmu=DEFAULT_PLANT, controller_fmu=DEFAULT_CONTROLLER, out=None, sc
         cparams = dict(params)
         if duration is not None:
             cparams["duration"] = float(duration)
+        cparams.update(controller_params or {})
         ctrl.set(cparams)
         for f in (plant, ctrl):
             f.slave.enterInitializationMode()

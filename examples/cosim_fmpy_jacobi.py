@@ -12,7 +12,7 @@ passed during initialization (as libcosim and ecos do); the run stops at the
 first point where mission.complete is true, then fmi2Terminate lets the
 controller record that period.
 
-    python examples/cosim_fmpy_jacobi.py --out out/jacobi [--step SECONDS] [--duration SECONDS]
+    python examples/cosim_fmpy_jacobi.py --out out/jacobi [--step SECONDS] [--duration SECONDS] [--delay-compensation]
 """
 
 import argparse
@@ -27,8 +27,11 @@ import cosim_common  # noqa: E402
 from cosim_fmpy import DEFAULT_CONTROLLER, DEFAULT_PLANT, Fmu, connections, read_summary  # noqa: E402
 
 
-def run(plant_fmu=DEFAULT_PLANT, controller_fmu=DEFAULT_CONTROLLER, step=None, duration=None, out=None):
-    """Runs the Jacobi co-simulation; returns (summary, info)."""
+def run(plant_fmu=DEFAULT_PLANT, controller_fmu=DEFAULT_CONTROLLER, step=None, duration=None, out=None,
+        compensate=False, params=None):
+    """Runs the Jacobi co-simulation; returns (summary, info). `compensate`
+    sets the controller's `delay_compensation`; `params` more controller
+    parameters by name."""
     unzip_root = tempfile.mkdtemp(prefix="auvf_jacobi_")
     try:
         plant = Fmu(plant_fmu, "plant", unzip_root)
@@ -38,6 +41,9 @@ def run(plant_fmu=DEFAULT_PLANT, controller_fmu=DEFAULT_CONTROLLER, step=None, d
             f.slave.setupExperiment(startTime=0.0)
         if duration is not None:
             ctrl.set({"duration": float(duration)})
+        if compensate:
+            ctrl.set({"delay_compensation": True})
+        ctrl.set(params or {})
         for f in (plant, ctrl):
             f.slave.enterInitializationMode()
             f.slave.exitInitializationMode()
@@ -80,7 +86,8 @@ def run(plant_fmu=DEFAULT_PLANT, controller_fmu=DEFAULT_CONTROLLER, step=None, d
             f.slave.freeInstance()
     finally:
         shutil.rmtree(unzip_root, ignore_errors=True)
-    info = {"master": "fmpy-jacobi", "step": h, "communication_steps": k, "time": k * h}
+    info = {"master": "fmpy-jacobi", "step": h, "communication_steps": k, "time": k * h,
+            "delay_compensation": bool(compensate)}
     if out is not None:
         out = pathlib.Path(out)
         out.mkdir(parents=True, exist_ok=True)
@@ -95,9 +102,11 @@ def main(argv=None):
     ap.add_argument("--controller", default=str(DEFAULT_CONTROLLER))
     ap.add_argument("--step", type=float, default=None, help="communication step in s (default: the control period)")
     ap.add_argument("--duration", type=float, default=None)
+    ap.add_argument("--delay-compensation", action="store_true",
+                    help="set the controller's delay_compensation (plan for the step's delay)")
     ap.add_argument("--out", required=True)
     a = ap.parse_args(argv)
-    s, info = run(a.plant, a.controller, a.step, a.duration, a.out)
+    s, info = run(a.plant, a.controller, a.step, a.duration, a.out, a.delay_compensation)
     print(json.dumps(s, indent=2))
     print(f"fmpy (Jacobi): step {info['step']} s, {info['communication_steps']} steps to t = {info['time']:.2f} s",
           file=sys.stderr)

@@ -231,3 +231,72 @@ fn bad_input_is_an_error_and_the_command_is_held() {
     assert!(a.observe(0.25, good, &[]).is_err());
     assert!(Agent::new(&s, 99, &mut make, Limits::generations(1), 1).is_err());
 }
+
+#[test]
+fn observe_ahead_plans_from_the_state_predicted_at_the_lead() {
+    let s = Scenario::paper();
+    let mut make = |b: &Bounds| -> auv_formation::Result<Box<dyn Optimizer>> {
+        Ok(Box::new(Echo {
+            b: b.clone(),
+            x: vec![0.0; b.dim()],
+        }))
+    };
+    let mut agent = || Agent::new(&s, 0, &mut make, Limits::generations(1), 1).unwrap();
+    let (mut a, mut b, mut c) = (agent(), agent(), agent());
+    let x0 = VehicleState {
+        eta: [0.0, 0.0, -100.0, 0.0, 0.3],
+        nu: [1.0, 0.1, 0.0, 0.0, 0.05],
+    };
+    for ag in [&mut a, &mut b, &mut c] {
+        ag.observe(0.0, x0, &[]).unwrap();
+        ag.solve(&[]).unwrap();
+    }
+    let cmd = a.command();
+    assert_ne!(cmd, [0.0; 5]);
+    // measured at 0.5, the command applies at 0.5 + 0.5: the plan starts
+    // from one model period under the held command
+    let x1 = VehicleState {
+        eta: [0.5, 0.05, -100.0, 0.0, 0.32],
+        nu: [1.02, 0.1, 0.0, 0.0, 0.05],
+    };
+    a.observe_ahead(0.5, x1, &[], 0.5).unwrap();
+    let mut expect = x1;
+    Model {
+        dt: 0.5,
+        ..a_model(&s)
+    }
+    .step(&mut expect, &cmd);
+    let bc = a.broadcast();
+    assert_eq!(bc.state, expect);
+    assert_eq!(bc.time, 1.0);
+    // lead 0 is observe exactly
+    b.observe_ahead(0.5, x1, &[], 0.0).unwrap();
+    c.observe(0.5, x1, &[]).unwrap();
+    assert_eq!(b.broadcast(), c.broadcast());
+    assert_eq!(b.solve(&[]).unwrap().cost, c.solve(&[]).unwrap().cost);
+    assert_eq!(b.command(), c.command());
+    // the next measurement may come at the predicted instant itself
+    a.solve(&[]).unwrap();
+    a.observe_ahead(1.0, x1, &[], 0.5).unwrap();
+    // a lead outside 0..=T or not finite is refused, the state is kept
+    let before = a.broadcast();
+    for bad in [-0.1, 0.6, f64::NAN, f64::INFINITY] {
+        assert!(a.observe_ahead(1.5, x1, &[], bad).is_err(), "lead {bad}");
+    }
+    assert_eq!(a.broadcast(), before);
+}
+
+/// The prediction model of vehicle 0 of `s` (velocity limits as the agent scales them).
+fn a_model(s: &Scenario) -> Model {
+    let lim = s.limits_of(0);
+    let (mut nu_min, mut nu_max) = lim.velocity_bounds();
+    for d in 0..5 {
+        nu_min[d] *= s.controller.velocity_limit_scale[d];
+        nu_max[d] *= s.controller.velocity_limit_scale[d];
+    }
+    Model {
+        dt: s.simulation.control_period,
+        nu_min,
+        nu_max,
+    }
+}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AuvFormationController" guid="{b6798b55-d382-3201-c064-36b9d807a730}" description="Distributed MPC of an AUV formation (leader–follower, adaptive prediction window, MLoTFWA optimizer) with moving-obstacle avoidance" author="auv-formation contributors" version="0.1.0" copyright="auv-formation contributors" license="MIT OR Apache-2.0" generationTool="auv_formation 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AuvFormationController" guid="{627e3e51-7e69-3418-fe4f-78db0eb0b481}" description="Distributed MPC of an AUV formation (leader–follower, adaptive prediction window, MLoTFWA optimizer) with moving-obstacle avoidance" author="auv-formation contributors" version="0.1.0" copyright="auv-formation contributors" license="MIT OR Apache-2.0" generationTool="auv_formation 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AuvFormationController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -1942,6 +1942,9 @@
     </ScalarVariable>
     <ScalarVariable name="auv[8].faults" valueReference="634" description="Fault bits at the last sample: 1 broadcast lost, 2 leader lost (holding station), 4 actuator (motion does not follow the command), 8 solve failed, 16 input rejected, 32 avoiding a stale neighbour; 0 = none" causality="output" variability="discrete">
       <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="delay_compensation" valueReference="635" description="The master passes this FMU&apos;s outputs to the plant one communication step late (Jacobi stepping: libcosim, ecos, SSP readers): sample the plant one step before each control instant k·T and plan from the state predicted at k·T, so the command reaches the plant on time (the metrics are still recorded at k·T). false: sample at k·T (Gauss–Seidel, controller stepped first)" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

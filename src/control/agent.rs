@@ -204,6 +204,9 @@ pub struct Agent {
     plan_time: f64,
     plan_states: [VehicleState; MAX_WINDOW],
     one_step: Option<[f64; 3]>,
+    /// Lead of the last observation: the state was predicted this far
+    /// beyond the measurement (see [`Agent::observe_ahead`]), s.
+    lead: f64,
     command: [f64; 5],
     window: usize,
     warm: Vec<f64>,
@@ -340,6 +343,7 @@ impl Agent {
             plan_time: f64::NAN,
             plan_states: [VehicleState::default(); MAX_WINDOW],
             one_step: None,
+            lead: 0.0,
             command: [0.0; 5],
             window: cfg.base_window(),
             warm: Vec::with_capacity(5 * MAX_WINDOW),
@@ -433,6 +437,30 @@ impl Agent {
     /// [`Error::InvalidInput`] when the time or the state is not finite or
     /// time runs backwards; the agent keeps its previous state and command.
     pub fn observe(&mut self, t: f64, state: VehicleState, contacts: &[Observation]) -> Result<()> {
+        self.observe_ahead(t, state, contacts, 0.0)
+    }
+
+    /// As [`Agent::observe`], for a command that reaches the vehicle `lead`
+    /// seconds after the measurement (0 ≤ lead ≤ T): a co-simulation master
+    /// that steps Jacobi-style passes the controller's outputs on one
+    /// communication step late. The tracks and the feedback compensation
+    /// take the measurement at `t`; the plan then starts from the state
+    /// predicted at `t + lead` with the prediction model (Eqs. 8–9) under the
+    /// command held until then, and the agent's time becomes `t + lead`, so
+    /// the obstacles, the neighbours' broadcasts and the reference are all
+    /// taken at the time the new command applies. `lead = 0` is
+    /// [`Agent::observe`] exactly.
+    ///
+    /// # Errors
+    /// As [`Agent::observe`], and [`Error::InvalidInput`] for a lead that is
+    /// not finite or outside 0..=T.
+    pub fn observe_ahead(
+        &mut self,
+        t: f64,
+        state: VehicleState,
+        contacts: &[Observation],
+        lead: f64,
+    ) -> Result<()> {
         if !t.is_finite() {
             return Err(Error::input("time", "not finite"));
         }
@@ -442,15 +470,27 @@ impl Agent {
                 "not finite",
             ));
         }
-        if self.state.is_some() && t < self.time {
+        let dt = self.model.dt;
+        if !(lead.is_finite() && (0.0..=dt * (1.0 + 1e-9)).contains(&lead)) {
+            return Err(Error::input(
+                "lead",
+                format!("{lead} s: expected 0..={dt} s (one control period)"),
+            ));
+        }
+        // after a lead, the next measurement may come at the predicted time
+        // itself, which the sum t + lead can miss in the last bits
+        let slack = if self.lead > 0.0 {
+            1e-9 * (1.0 + self.time.abs())
+        } else {
+            0.0
+        };
+        if self.state.is_some() && t < self.time - slack {
             return Err(Error::input(
                 "time",
                 format!("{t} is before the previous observation {}", self.time),
             ));
         }
         let first = self.state.is_none();
-        self.time = t;
-        self.state = Some(state);
         self.feedback.update(state.position(), self.one_step.take());
         if self.cfg.track_reachable_set {
             let view = super::tracker::View {
@@ -465,6 +505,17 @@ impl Agent {
         if first && self.role == Role::Leader {
             self.s_ref = self.progress(&state.position());
         }
+        let mut ahead = state;
+        if lead > 0.0 {
+            let m = Model {
+                dt: lead,
+                ..self.model
+            };
+            m.step(&mut ahead, &self.command);
+        }
+        self.time = t + lead;
+        self.lead = lead;
+        self.state = Some(ahead);
         Ok(())
     }
 
@@ -860,7 +911,19 @@ impl Agent {
         let cost = terms.total(&self.problem.weights);
         self.problem.rollout(&best[..5 * p], &mut self.rollout);
         let c = self.problem.correction;
-        self.one_step = Some(self.rollout[0].position());
+        // the position expected at the next measurement, one period after
+        // this one (`lead` before the next command applies)
+        self.one_step = Some(if self.lead == 0.0 {
+            self.rollout[0].position()
+        } else {
+            let mut s = state;
+            let m = Model {
+                dt: dt - self.lead,
+                ..self.model
+            };
+            m.step(&mut s, &best[..5]);
+            s.position()
+        });
         for j in 0..p {
             let mut s = self.rollout[j];
             for d in 0..3 {

@@ -148,12 +148,29 @@ impl Formation {
         state: VehicleState,
         contacts: &[Observation],
     ) -> Result<()> {
+        self.observe_ahead(i, t, state, contacts, 0.0)
+    }
+
+    /// Give agent `i` its measurement for a command that reaches the
+    /// vehicle `lead` seconds later (see [`Agent::observe_ahead`]; every
+    /// agent of a period should get the same lead).
+    ///
+    /// # Errors
+    /// As [`Agent::observe_ahead`], or an index out of range.
+    pub fn observe_ahead(
+        &mut self,
+        i: usize,
+        t: f64,
+        state: VehicleState,
+        contacts: &[Observation],
+        lead: f64,
+    ) -> Result<()> {
         let a = self
             .agents
             .get_mut(i)
             .ok_or_else(|| Error::input("vehicle index", format!("{i} out of range")))?;
         let applied = a.command();
-        match a.observe(t, state, contacts) {
+        match a.observe_ahead(t, state, contacts, lead) {
             Ok(()) => {
                 self.rejected[i] = false;
                 self.monitors[i].observe(t, &state, applied);

@@ -29,6 +29,19 @@
 //! period (the inputs at the last communication point) in the metrics, as
 //! `simulate` does after its last step.
 //!
+//! **`delay_compensation = true`** (set by the SSP and OSP system files) is
+//! for masters that step Jacobi-style and so pass the command to the plant
+//! one communication step `h` late. The controller then samples in the step
+//! that ends at a control instant `t_k` (at `t_k − h`, or `t_k − T` when
+//! `h = T`), predicts every vehicle's state at `t_k` under the command it
+//! holds ([`crate::control::Formation::observe_ahead`]) and plans from it,
+//! so its command is an output at `t_k`, on time; the lead is rounded to
+//! whole nanoseconds and the sample time taken from it, so masters whose
+//! time points differ in the last bits sample alike. The metrics are still
+//! recorded at `t_k`, from the inputs then. With `h < T` the start's own
+//! period is planned in the first step (its command one step late); with
+//! `h = T` the first command applies from `t_1`.
+//!
 //! ## FMU state
 //!
 //! The optimizers and agents are rebuilt from the parameters and brought to
@@ -68,6 +81,9 @@ struct Sample {
     states: Vec<[f64; 10]>,
     contacts: Vec<Vec<[f64; 4]>>,
     solved: bool,
+    /// The lead of the observation (`delay_compensation`), s.
+    #[serde(default)]
+    lead: f64,
 }
 
 /// The controller FMU model.
@@ -83,6 +99,7 @@ pub struct AuvFormationController {
     g1: f64,
     g2: f64,
     history: bool,
+    compensate: bool,
     resource_dir: Option<PathBuf>,
     // inputs
     states: [[f64; 10]; MAX_VEHICLES],
@@ -103,6 +120,11 @@ pub struct AuvFormationController {
     scenario: Scenario,
     metrics: MetricsAccumulator,
     k_next: u64,
+    /// With `delay_compensation`: the next control instant to record.
+    k_rec: u64,
+    /// With `delay_compensation`: the leader's desired position for the
+    /// control instant sampled ahead, recorded there.
+    pending_leader: Option<[f64; 3]>,
     time: f64,
     finalized: bool,
     log: Vec<Sample>,
@@ -178,7 +200,16 @@ impl AuvFormationController {
         self.formation = Some(build_formation(&s, s.seed).map_err(err)?);
         self.metrics = accumulator(&s);
         let tp = s.simulation.control_period;
-        self.k_next = (start_time / tp - 1e-9).ceil().max(0.0) as u64;
+        self.k_rec = (start_time / tp - 1e-9).ceil().max(0.0) as u64;
+        // compensating, the first sample is one step before the first
+        // control instant after the start (the command of the start's own
+        // period cannot reach the plant on time)
+        self.k_next = if self.compensate {
+            (start_time / tp + 1e-9).floor().max(0.0) as u64 + 1
+        } else {
+            self.k_rec
+        };
+        self.pending_leader = None;
         self.time = start_time;
         self.finalized = false;
         self.log.clear();
@@ -213,7 +244,7 @@ impl AuvFormationController {
             .as_mut()
             .ok_or_else(|| FmiError::error("the controller is not initialized"))?;
         let faults = &self.scenario.faults;
-        apply(f, faults, t, &states, &contacts, observe, false)?;
+        apply(f, faults, t, 0.0, &states, &contacts, observe, false)?;
         let vs = |x: &[f64; 10]| VehicleState {
             eta: [x[0], x[1], x[2], x[3], x[4]],
             nu: [x[5], x[6], x[7], x[8], x[9]],
@@ -229,7 +260,70 @@ impl AuvFormationController {
             self.desired[i] = d.unwrap_or([f64::NAN; 3]);
         }
         if solve {
-            apply(f, faults, t, &states, &contacts, false, true)?;
+            apply(f, faults, t, 0.0, &states, &contacts, false, true)?;
+            self.outputs_after_solve();
+        }
+        self.log_sample(t, 0.0, observe, solve, states, contacts);
+        Ok(())
+    }
+
+    /// With `delay_compensation`: observe at `t` for the control instant
+    /// `t + lead`, keep the leader's desired position for its record, and
+    /// solve.
+    fn sample_ahead(&mut self, t: f64, lead: f64) -> Result<(), FmiError> {
+        let (states, contacts) = self.inputs();
+        let leader = self.scenario.leader_index();
+        let f = self
+            .formation
+            .as_mut()
+            .ok_or_else(|| FmiError::error("the controller is not initialized"))?;
+        let faults = &self.scenario.faults;
+        apply(f, faults, t, lead, &states, &contacts, true, false)?;
+        self.pending_leader = f.agents()[leader].desired_position(None);
+        apply(f, faults, t, lead, &states, &contacts, false, true)?;
+        self.outputs_after_solve();
+        self.log_sample(t, lead, true, true, states, contacts);
+        Ok(())
+    }
+
+    /// With `delay_compensation`: record the control instant `tk` in the
+    /// metrics with the inputs now (the plant at `tk`) and the desired
+    /// positions of the sample made for it.
+    fn record(&mut self, tk: f64) -> Result<(), FmiError> {
+        let (states, _) = self.inputs();
+        let n = self.n();
+        let f = self
+            .formation
+            .as_ref()
+            .ok_or_else(|| FmiError::error("the controller is not initialized"))?;
+        let li = self.scenario.leader_index();
+        let vs = |x: &[f64; 10]| VehicleState {
+            eta: [x[0], x[1], x[2], x[3], x[4]],
+            nu: [x[5], x[6], x[7], x[8], x[9]],
+        };
+        let leader = vs(&states[li]);
+        let etas: Vec<[f64; 5]> = states.iter().map(|x| vs(x).eta).collect();
+        let nus: Vec<[f64; 5]> = states.iter().map(|x| vs(x).nu).collect();
+        let desired: Vec<Option<[f64; 3]>> = (0..n)
+            .map(|i| match (i == li, self.pending_leader) {
+                (true, Some(d)) => Some(d),
+                _ => f.agents()[i].desired_position(Some(&leader)),
+            })
+            .collect();
+        self.metrics.record_period(tk, &etas, &nus, &desired);
+        for (i, d) in desired.iter().enumerate() {
+            self.desired[i] = d.unwrap_or([f64::NAN; 3]);
+        }
+        Ok(())
+    }
+
+    /// Copy every agent's solve into the outputs and the metrics.
+    fn outputs_after_solve(&mut self) {
+        let n = self.n();
+        let Some(f) = self.formation.as_ref() else {
+            return;
+        };
+        {
             for i in 0..n {
                 match (f.failed(i), f.report(i)) {
                     (false, Some(r)) => {
@@ -247,8 +341,22 @@ impl AuvFormationController {
                 self.failed[i] = f.failed(i);
             }
         }
-        for i in 0..n {
-            self.faults[i] = f.faults(i).bits() as i32;
+    }
+
+    /// Update the fault outputs and keep the sample for a saved FMU state.
+    fn log_sample(
+        &mut self,
+        t: f64,
+        lead: f64,
+        observe: bool,
+        solve: bool,
+        states: Vec<[f64; 10]>,
+        contacts: Vec<Vec<[f64; 4]>>,
+    ) {
+        if let Some(f) = self.formation.as_ref() {
+            for i in 0..self.n() {
+                self.faults[i] = f.faults(i).bits() as i32;
+            }
         }
         if observe && self.history {
             self.log.push(Sample {
@@ -256,11 +364,11 @@ impl AuvFormationController {
                 states,
                 contacts,
                 solved: solve,
+                lead,
             });
         } else if observe {
             self.unrecorded += 1;
         }
-        Ok(())
     }
 
     fn summary(&self) -> Summary {
@@ -274,10 +382,12 @@ impl AuvFormationController {
 
 /// Feed one sample to the formation and (if `solve`) solve, with the
 /// scenario's broadcast losses applied.
+#[allow(clippy::too_many_arguments)]
 fn apply(
     f: &mut Formation,
     faults: &FaultsConfig,
     t: f64,
+    lead: f64,
     states: &[[f64; 10]],
     contacts: &[Vec<[f64; 4]>],
     observe: bool,
@@ -295,12 +405,12 @@ fn apply(
                 eta: [x[0], x[1], x[2], x[3], x[4]],
                 nu: [x[5], x[6], x[7], x[8], x[9]],
             };
-            f.observe(i, t, s, &obs).map_err(err)?;
+            f.observe_ahead(i, t, s, &obs, lead).map_err(err)?;
         }
     }
     if solve {
         for b in &faults.broadcast_loss {
-            if t >= b.from {
+            if t + lead >= b.from {
                 f.set_link(b.vehicle, false);
             }
         }
@@ -502,6 +612,9 @@ impl Fmi2Model for AuvFormationController {
                 .output()
                 .describe("Fault bits at the last sample: 1 broadcast lost, 2 leader lost (holding station), 4 actuator (motion does not follow the command), 8 solve failed, 16 input rejected, 32 avoiding a stale neighbour; 0 = none");
         }
+        t.boolean("delay_compensation", |m| m.compensate)
+            .parameter_boolean(false, |m, v| m.compensate = v)
+            .describe("The master passes this FMU's outputs to the plant one communication step late (Jacobi stepping: libcosim, ecos, SSP readers): sample the plant one step before each control instant k·T and plan from the state predicted at k·T, so the command reaches the plant on time (the metrics are still recorded at k·T). false: sample at k·T (Gauss–Seidel, controller stepped first)");
     }
 
     fn instantiate(ctx: &InstanceContext) -> Result<Self, FmiError> {
@@ -516,6 +629,7 @@ impl Fmi2Model for AuvFormationController {
             g1: -1.0,
             g2: -1.0,
             history: true,
+            compensate: false,
             resource_dir: ctx.resource_dir.clone(),
             states: [[0.0; 10]; MAX_VEHICLES],
             sonar_count: [0; MAX_VEHICLES],
@@ -532,6 +646,8 @@ impl Fmi2Model for AuvFormationController {
             metrics: accumulator(&s),
             scenario: s,
             k_next: 0,
+            k_rec: 0,
+            pending_leader: None,
             time: 0.0,
             finalized: false,
             log: Vec::new(),
@@ -555,17 +671,51 @@ impl Fmi2Model for AuvFormationController {
                 "communication step {h} s is longer than the control period {tp} s"
             )));
         }
-        let tk = self.k_next as f64 * tp;
         let tol = 1e-9 * (1.0 + t.abs());
-        if t + tol >= tk {
-            self.sample(tk, true, true)?;
-            self.k_next += 1;
+        if self.compensate {
+            let tr = self.k_rec as f64 * tp;
+            if t + tol >= tr {
+                self.record(tr)?;
+                self.k_rec += 1;
+            }
+            let tk = self.k_next as f64 * tp;
+            let first = self.formation.as_ref().is_some_and(|f| {
+                f.agents()
+                    .first()
+                    .is_some_and(|a| a.observed_at().is_none())
+            });
+            if t + h + tol >= tk {
+                // the lead in whole nanoseconds and the sample time from it:
+                // masters whose times differ in the last bits (libcosim's are
+                // integer nanoseconds, others sum steps) sample alike
+                let lead = (((tk - t) * 1e9).round() / 1e9).clamp(0.0, tp);
+                self.sample_ahead(tk - lead, lead)?;
+                self.k_next += 1;
+            } else if first {
+                // the start's own period: planned now, its command one
+                // step late (there is no earlier step to sample in)
+                self.sample_ahead(t, 0.0)?;
+            }
+        } else {
+            let tk = self.k_next as f64 * tp;
+            if t + tol >= tk {
+                self.sample(tk, true, true)?;
+                self.k_next += 1;
+            }
         }
         self.time = t + h;
         Ok(())
     }
 
     fn terminate(&mut self) -> Result<(), FmiError> {
+        if self.compensate {
+            let tr = self.k_rec as f64 * self.control_period();
+            if !self.finalized && (self.time - tr).abs() <= 1e-9 * (1.0 + tr.abs()) {
+                self.record(tr)?;
+                self.finalized = true;
+            }
+            return Ok(());
+        }
         let tk = self.k_next as f64 * self.control_period();
         if !self.finalized && (self.time - tk).abs() <= 1e-9 * (1.0 + tk.abs()) {
             let observe = !self.mission_complete;
@@ -593,6 +743,7 @@ impl Fmi2Model for AuvFormationController {
                 &mut f,
                 &s.faults,
                 smp.t,
+                smp.lead,
                 &smp.states,
                 &smp.contacts,
                 true,

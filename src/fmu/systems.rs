@@ -45,7 +45,17 @@ pub struct Port {
     pub unit: Option<&'static str>,
     /// Start value as written in `modelDescription.xml` (inputs and parameters).
     pub start: Option<String>,
+    /// Value the system files give a parameter: its start value, unless
+    /// [`SYSTEM_VALUES`] sets another.
+    pub value: Option<String>,
 }
+
+/// Parameters the system files set to other than their start values
+/// (component, parameter, value): every master these files are for (libcosim,
+/// ecos, fmpy's SSP reader) steps Jacobi-style, passing the controller's
+/// commands to the plant one communication step late, so the controller
+/// plans for that delay (`delay_compensation`, docs/integration.md).
+pub const SYSTEM_VALUES: &[(&str, &str, &str)] = &[("controller", "delay_compensation", "true")];
 
 /// One FMU instance of the system.
 #[derive(Debug, Clone, PartialEq)]
@@ -98,6 +108,11 @@ fn component<M: Fmi2Model>(name: &'static str) -> Result<Component, String> {
             base_type: v.base_type(),
             unit: v.unit(),
             start: v.start_text(),
+            value: SYSTEM_VALUES
+                .iter()
+                .find(|(c, n, _)| *c == name && *n == v.name)
+                .map(|(_, _, x)| (*x).to_string())
+                .or_else(|| v.start_text()),
         })
         .collect();
     Ok(Component {
@@ -347,7 +362,7 @@ pub fn ssd(sys: &System) -> Result<String, String> {
             .iter()
             .filter(|p| p.causality == Causality::Parameter)
         {
-            let value = p.start.clone().unwrap_or_default();
+            let value = p.value.clone().unwrap_or_default();
             start(&mut w, "ssv:Parameter", &[("name", p.name.clone())])?;
             match p.unit {
                 Some(u) => {
@@ -447,7 +462,7 @@ pub fn osp_system_structure(sys: &System, step_size: f64) -> Result<String, Stri
             .filter(|p| p.causality == Causality::Parameter)
         {
             start(&mut w, "InitialValue", &[("variable", p.name.clone())])?;
-            write_value(&mut w, "", p, p.start.as_deref().unwrap_or_default())?;
+            write_value(&mut w, "", p, p.value.as_deref().unwrap_or_default())?;
             end(&mut w, "InitialValue")?;
         }
         end(&mut w, "InitialValues")?;
