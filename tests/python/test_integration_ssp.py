@@ -52,12 +52,18 @@ def test_ssp_validates_and_names_every_connection(mds):
         src = (pv if a == "plant" else cv)[an]
         dst = (pv if b == "plant" else cv)[bn]
         assert (src.causality, dst.causality, src.type) == ("output", "input", dst.type)
-    # the paper's parameter set: every parameter at its start value
+    # the paper's parameter set: every parameter, at its start value except
+    # the controller's delay compensation (these masters step Jacobi-style)
     for name, md in mds.items():
         params = {p.name: p for b in comps[name].parameterBindings for s in b.parameterValues for p in s.parameters}
         starts = {n: v.start for n, v in variables(md).items() if v.causality == "parameter"}
         assert set(params) == set(starts)
         assert params["scenario"].value == "paper.toml"
+        for n, p in params.items():
+            if (name, n) == ("controller", "delay_compensation"):
+                assert str(p.value).lower() == "true" and str(starts[n]).lower() == "false"
+            elif p.type in ("Real", "Integer", "Boolean", "String"):
+                assert str(p.value).lower() == str(starts[n]).lower(), (name, n, p.value, starts[n])
 
 
 def test_ssp_runs_in_fmpys_ssp_reader():
