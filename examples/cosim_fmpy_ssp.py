@@ -2,8 +2,13 @@
 """The generated SSP 1.0 archive (target/fmu/AuvFormation.ssp) run by fmpy's
 own SSP reader (fmpy.ssp.simulation.simulate_ssp).
 
-That reader steps Jacobi-style (each command reaches the plant one step
-late), passes nothing during initialization (every input reads 0 at the
+That reader applies only the parameter set it is given, not the SSP's own
+bindings, so this script passes the SSP's parameter set (its non-String
+parameters; the reader sets no String, and those are at their start values;
+with
+controller.delay_compensation = true: the reader steps Jacobi-style, each
+command reaching the plant one step late). It passes nothing during
+initialization (every input reads 0 at the
 first step, so the controller's first sample sees every vehicle at the
 origin), and runs to a stop time: mission.complete does not stop it. The
 summary is read from the connectors of the last step (the controller's
@@ -23,7 +28,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import cosim_common  # noqa: E402
 
 from fmpy.ssp.simulation import simulate_ssp  # noqa: E402
-from fmpy.ssp.ssd import Parameter, ParameterSet  # noqa: E402
+from fmpy.ssp.ssd import Parameter, ParameterSet, read_ssd  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DEFAULT_SSP = ROOT / "target" / "fmu" / "AuvFormation.ssp"
@@ -32,6 +37,13 @@ DEFAULT_SSP = ROOT / "target" / "fmu" / "AuvFormation.ssp"
 def run(ssp=DEFAULT_SSP, stop=600.0, step=0.5, out=None):
     """Runs the SSP; returns (summary, info)."""
     ps = ParameterSet(name="run")
+    for c in read_ssd(str(ssp)).system.elements:
+        for b in c.parameterBindings:
+            for v in b.parameterValues:
+                for p in v.parameters:
+                    # the reader sets no String (those are at their start values)
+                    if p.type != "String" and (c.name, p.name) != ("controller", "duration"):
+                        ps.parameters.append(Parameter(name=f"{c.name}.{p.name}", type=p.type, value=p.value))
     ps.parameters.append(Parameter(name="controller.duration", type="Real", value=float(stop)))
     r = simulate_ssp(str(ssp), stop_time=float(stop), step_size=float(step), parameter_set=ps)
     last = r[-1]
