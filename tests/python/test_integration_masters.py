@@ -54,7 +54,8 @@ SPREAD_SEEDS = (2, 3, 4, 5, 6)
 # A master's metric may lie this many standard deviations of the spread from
 # the reference run: the difference of two draws has sqrt(2) sd, so 4 sd is
 # 2.8 of those (0.5 % two-sided per metric for a normal spread). Measured on
-# the paper scenario: at most 2.7 sd (iae at step T), 2.0 sd at T/10.
+# the paper scenario: at most 3.6 sd at step T (obstacle 3's margin; iae
+# 2.7 sd), 1.8 sd at T/10; without compensation 17-71 sd.
 SPREAD_K = 4.0
 SPREAD_KEYS = ("iae", "gs", "vc", "path_length", "mean_window", "min_separation", "min_danger_margin",
                "min_obstacle_margin", "time_to_goal", "infeasible_solves")
