@@ -576,6 +576,28 @@ AuvfStatus auvf_formation_observe(AuvfFormation *formation,
                                   size_t n_contacts);
 
 /**
+ * As [`auvf_formation_observe`], for a command that reaches the vehicle
+ * `lead` seconds after the measurement (0 ≤ lead ≤ T; e.g. a master that
+ * steps Jacobi-style): the agent plans from the state its prediction model
+ * gives at `t + lead` under the command it holds, and every time of its
+ * plan is taken from there (`docs/method.md` §6). Give every vehicle of a
+ * period the same lead; 0 is [`auvf_formation_observe`].
+ *
+ * Errors: as [`auvf_formation_observe`], and `INVALID_PARAMETER` for a lead
+ * that is not finite or outside 0..=T.
+ *
+ * # Safety
+ * As [`auvf_formation_observe`].
+ */
+AuvfStatus auvf_formation_observe_ahead(AuvfFormation *formation,
+                                        size_t vehicle,
+                                        double t,
+                                        const AuvfVehicleState *state,
+                                        const AuvfContact *contacts,
+                                        size_t n_contacts,
+                                        double lead);
+
+/**
  * One control period: every agent broadcasts, then solves with this
  * period's broadcasts. An agent whose solve fails holds its last command;
  * the call then returns `NUMERICAL` naming it, and the others' commands are
@@ -657,6 +679,20 @@ AuvfStatus auvf_agent_observe(AuvfAgent *agent,
                               const AuvfVehicleState *state,
                               const AuvfContact *contacts,
                               size_t n_contacts);
+
+/**
+ * As [`auvf_agent_observe`], for a command that reaches the vehicle `lead`
+ * seconds after the measurement (see [`auvf_formation_observe_ahead`]).
+ *
+ * # Safety
+ * As [`auvf_formation_observe`].
+ */
+AuvfStatus auvf_agent_observe_ahead(AuvfAgent *agent,
+                                    double t,
+                                    const AuvfVehicleState *state,
+                                    const AuvfContact *contacts,
+                                    size_t n_contacts,
+                                    double lead);
 
 /**
  * Write this period's broadcast of the agent (after its observation) to

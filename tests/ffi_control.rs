@@ -282,6 +282,21 @@ fn formation_null_and_range_errors() {
         unsafe { auvf_formation_observe(f, 0, 0.0, ptr::null(), ptr::null(), 0) },
         AuvfStatus::NullParameter
     );
+    // a lead outside 0..=T (0.5 s) or not finite is refused; within, accepted
+    for bad in [f64::NAN, -0.1, 0.6, f64::INFINITY] {
+        assert_eq!(
+            unsafe { auvf_formation_observe_ahead(f, 0, 0.0, &s, ptr::null(), 0, bad) },
+            AuvfStatus::InvalidParameter,
+            "lead {bad}"
+        );
+        assert!(last_error().contains("lead"), "{}", last_error());
+    }
+    assert_eq!(
+        unsafe { auvf_formation_observe_ahead(f, 0, 0.0, &s, ptr::null(), 0, 0.25) },
+        AuvfStatus::Ok,
+        "{}",
+        last_error()
+    );
     assert_eq!(
         unsafe { auvf_formation_set_link(f, 9, false) },
         AuvfStatus::InvalidParameter

@@ -415,6 +415,32 @@ pub unsafe extern "C" fn auvf_formation_observe(
     contacts: *const AuvfContact,
     n_contacts: usize,
 ) -> AuvfStatus {
+    // SAFETY: per the contract.
+    unsafe { auvf_formation_observe_ahead(formation, vehicle, t, state, contacts, n_contacts, 0.0) }
+}
+
+/// As [`auvf_formation_observe`], for a command that reaches the vehicle
+/// `lead` seconds after the measurement (0 ≤ lead ≤ T; e.g. a master that
+/// steps Jacobi-style): the agent plans from the state its prediction model
+/// gives at `t + lead` under the command it holds, and every time of its
+/// plan is taken from there (`docs/method.md` §6). Give every vehicle of a
+/// period the same lead; 0 is [`auvf_formation_observe`].
+///
+/// Errors: as [`auvf_formation_observe`], and `INVALID_PARAMETER` for a lead
+/// that is not finite or outside 0..=T.
+///
+/// # Safety
+/// As [`auvf_formation_observe`].
+#[no_mangle]
+pub unsafe extern "C" fn auvf_formation_observe_ahead(
+    formation: *mut AuvfFormation,
+    vehicle: usize,
+    t: f64,
+    state: *const AuvfVehicleState,
+    contacts: *const AuvfContact,
+    n_contacts: usize,
+    lead: f64,
+) -> AuvfStatus {
     guard(|| {
         // SAFETY: per the contract.
         let f = unsafe { ptr::as_mut(formation, "formation") }?;
@@ -424,7 +450,8 @@ pub unsafe extern "C" fn auvf_formation_observe(
             let s = state_in(unsafe { ptr::as_ref(state, "state") }?)?;
             // SAFETY: per the contract.
             unsafe { contacts_in(contacts, n_contacts, &mut f.observations) }?;
-            f.inner.observe(vehicle, t, s, &f.observations)?;
+            f.inner
+                .observe_ahead(vehicle, t, s, &f.observations, lead)?;
             Ok(())
         })();
         match r {
@@ -633,6 +660,24 @@ pub unsafe extern "C" fn auvf_agent_observe(
     contacts: *const AuvfContact,
     n_contacts: usize,
 ) -> AuvfStatus {
+    // SAFETY: per the contract.
+    unsafe { auvf_agent_observe_ahead(agent, t, state, contacts, n_contacts, 0.0) }
+}
+
+/// As [`auvf_agent_observe`], for a command that reaches the vehicle `lead`
+/// seconds after the measurement (see [`auvf_formation_observe_ahead`]).
+///
+/// # Safety
+/// As [`auvf_formation_observe`].
+#[no_mangle]
+pub unsafe extern "C" fn auvf_agent_observe_ahead(
+    agent: *mut AuvfAgent,
+    t: f64,
+    state: *const AuvfVehicleState,
+    contacts: *const AuvfContact,
+    n_contacts: usize,
+    lead: f64,
+) -> AuvfStatus {
     guard(|| {
         // SAFETY: per the contract.
         let a = unsafe { ptr::as_mut(agent, "agent") }?;
@@ -642,7 +687,7 @@ pub unsafe extern "C" fn auvf_agent_observe(
             // SAFETY: per the contract.
             unsafe { contacts_in(contacts, n_contacts, &mut a.observations) }?;
             let applied = a.inner.command();
-            a.inner.observe(t, s, &a.observations)?;
+            a.inner.observe_ahead(t, s, &a.observations, lead)?;
             a.monitor.observe(t, &s, applied);
             Ok(())
         })();
