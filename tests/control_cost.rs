@@ -197,16 +197,21 @@ impl Optimizer for Echo {
     }
 }
 
-#[test]
-fn bad_input_is_an_error_and_the_command_is_held() {
-    let s = Scenario::paper();
+/// Vehicle `index`'s agent of `s`, solving with [`Echo`].
+fn echo_agent(s: &Scenario, index: usize) -> auv_formation::Result<Agent> {
     let mut make = |b: &Bounds| -> auv_formation::Result<Box<dyn Optimizer>> {
         Ok(Box::new(Echo {
             b: b.clone(),
             x: vec![0.0; b.dim()],
         }))
     };
-    let mut a = Agent::new(&s, 0, &mut make, Limits::generations(1), 1).unwrap();
+    Agent::new(s, index, &mut make, Limits::generations(1), 1)
+}
+
+#[test]
+fn bad_input_is_an_error_and_the_command_is_held() {
+    let s = Scenario::paper();
+    let mut a = echo_agent(&s, 0).unwrap();
     assert!(a.solve(&[]).is_err(), "solve before observe");
     let good = VehicleState {
         eta: [0.0, 0.0, -100.0, 0.0, 0.0],
@@ -229,19 +234,13 @@ fn bad_input_is_an_error_and_the_command_is_held() {
     a.observe(0.5, good, &c).unwrap();
     assert!(a.tracks().is_empty());
     assert!(a.observe(0.25, good, &[]).is_err());
-    assert!(Agent::new(&s, 99, &mut make, Limits::generations(1), 1).is_err());
+    assert!(echo_agent(&s, 99).is_err());
 }
 
 #[test]
 fn observe_ahead_plans_from_the_state_predicted_at_the_lead() {
     let s = Scenario::paper();
-    let mut make = |b: &Bounds| -> auv_formation::Result<Box<dyn Optimizer>> {
-        Ok(Box::new(Echo {
-            b: b.clone(),
-            x: vec![0.0; b.dim()],
-        }))
-    };
-    let mut agent = || Agent::new(&s, 0, &mut make, Limits::generations(1), 1).unwrap();
+    let agent = || echo_agent(&s, 0).unwrap();
     let (mut a, mut b, mut c) = (agent(), agent(), agent());
     let x0 = VehicleState {
         eta: [0.0, 0.0, -100.0, 0.0, 0.3],
@@ -263,7 +262,7 @@ fn observe_ahead_plans_from_the_state_predicted_at_the_lead() {
     let mut expect = x1;
     Model {
         dt: 0.5,
-        ..a_model(&s)
+        ..*a.model()
     }
     .step(&mut expect, &cmd);
     let bc = a.broadcast();
@@ -284,19 +283,4 @@ fn observe_ahead_plans_from_the_state_predicted_at_the_lead() {
         assert!(a.observe_ahead(1.5, x1, &[], bad).is_err(), "lead {bad}");
     }
     assert_eq!(a.broadcast(), before);
-}
-
-/// The prediction model of vehicle 0 of `s` (velocity limits as the agent scales them).
-fn a_model(s: &Scenario) -> Model {
-    let lim = s.limits_of(0);
-    let (mut nu_min, mut nu_max) = lim.velocity_bounds();
-    for d in 0..5 {
-        nu_min[d] *= s.controller.velocity_limit_scale[d];
-        nu_max[d] *= s.controller.velocity_limit_scale[d];
-    }
-    Model {
-        dt: s.simulation.control_period,
-        nu_min,
-        nu_max,
-    }
 }

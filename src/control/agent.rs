@@ -353,6 +353,12 @@ impl Agent {
         })
     }
 
+    /// This vehicle's prediction model (Eqs. 8–9): control period and the
+    /// velocity limits it plans with.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
     /// Index of this vehicle in the formation.
     pub fn index(&self) -> usize {
         self.index

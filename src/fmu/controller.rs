@@ -145,6 +145,18 @@ fn accumulator(s: &Scenario) -> MetricsAccumulator {
     )
 }
 
+/// Pose and body velocity from the ten state inputs of one vehicle.
+fn vehicle_state(x: &[f64; 10]) -> VehicleState {
+    VehicleState {
+        eta: [x[0], x[1], x[2], x[3], x[4]],
+        nu: [x[5], x[6], x[7], x[8], x[9]],
+    }
+}
+
+fn uninitialized() -> FmiError {
+    FmiError::error("the controller is not initialized")
+}
+
 fn err(e: crate::Error) -> FmiError {
     FmiError::error(e.to_string())
 }
@@ -238,29 +250,22 @@ impl AuvFormationController {
     /// `solve`) solve: one period of [`crate::control::closed_loop::run`].
     fn sample(&mut self, t: f64, observe: bool, solve: bool) -> Result<(), FmiError> {
         let (states, contacts) = self.inputs();
-        let n = self.n();
-        let f = self
-            .formation
-            .as_mut()
-            .ok_or_else(|| FmiError::error("the controller is not initialized"))?;
+        let f = self.formation.as_mut().ok_or_else(uninitialized)?;
         let faults = &self.scenario.faults;
         apply(f, faults, t, 0.0, &states, &contacts, observe, false)?;
-        let vs = |x: &[f64; 10]| VehicleState {
-            eta: [x[0], x[1], x[2], x[3], x[4]],
-            nu: [x[5], x[6], x[7], x[8], x[9]],
-        };
-        let leader = vs(&states[self.scenario.leader_index()]);
-        let etas: Vec<[f64; 5]> = states.iter().map(|x| vs(x).eta).collect();
-        let nus: Vec<[f64; 5]> = states.iter().map(|x| vs(x).nu).collect();
-        let desired: Vec<Option<[f64; 3]>> = (0..n)
-            .map(|i| f.agents()[i].desired_position(Some(&leader)))
-            .collect();
-        self.metrics.record_period(t, &etas, &nus, &desired);
-        for (i, d) in desired.iter().enumerate() {
-            self.desired[i] = d.unwrap_or([f64::NAN; 3]);
-        }
+        self.record(t, None)?;
         if solve {
-            apply(f, faults, t, 0.0, &states, &contacts, false, true)?;
+            let f = self.formation.as_mut().ok_or_else(uninitialized)?;
+            apply(
+                f,
+                &self.scenario.faults,
+                t,
+                0.0,
+                &states,
+                &contacts,
+                false,
+                true,
+            )?;
             self.outputs_after_solve();
         }
         self.log_sample(t, 0.0, observe, solve, states, contacts);
@@ -273,10 +278,7 @@ impl AuvFormationController {
     fn sample_ahead(&mut self, t: f64, lead: f64) -> Result<(), FmiError> {
         let (states, contacts) = self.inputs();
         let leader = self.scenario.leader_index();
-        let f = self
-            .formation
-            .as_mut()
-            .ok_or_else(|| FmiError::error("the controller is not initialized"))?;
+        let f = self.formation.as_mut().ok_or_else(uninitialized)?;
         let faults = &self.scenario.faults;
         apply(f, faults, t, lead, &states, &contacts, true, false)?;
         self.pending_leader = f.agents()[leader].desired_position(None);
@@ -286,31 +288,25 @@ impl AuvFormationController {
         Ok(())
     }
 
-    /// With `delay_compensation`: record the control instant `tk` in the
-    /// metrics with the inputs now (the plant at `tk`) and the desired
-    /// positions of the sample made for it.
-    fn record(&mut self, tk: f64) -> Result<(), FmiError> {
-        let (states, _) = self.inputs();
+    /// Record the period at `t` in the metrics and the desired-position
+    /// outputs, with the inputs now and every agent's desired position; the
+    /// leader's is `leader_desired` when given (with `delay_compensation`:
+    /// the one kept by the sample made for `t`).
+    fn record(&mut self, t: f64, leader_desired: Option<[f64; 3]>) -> Result<(), FmiError> {
         let n = self.n();
-        let f = self
-            .formation
-            .as_ref()
-            .ok_or_else(|| FmiError::error("the controller is not initialized"))?;
+        let f = self.formation.as_ref().ok_or_else(uninitialized)?;
+        let states = &self.states[..n];
         let li = self.scenario.leader_index();
-        let vs = |x: &[f64; 10]| VehicleState {
-            eta: [x[0], x[1], x[2], x[3], x[4]],
-            nu: [x[5], x[6], x[7], x[8], x[9]],
-        };
-        let leader = vs(&states[li]);
-        let etas: Vec<[f64; 5]> = states.iter().map(|x| vs(x).eta).collect();
-        let nus: Vec<[f64; 5]> = states.iter().map(|x| vs(x).nu).collect();
+        let leader = vehicle_state(&states[li]);
+        let etas: Vec<[f64; 5]> = states.iter().map(|x| vehicle_state(x).eta).collect();
+        let nus: Vec<[f64; 5]> = states.iter().map(|x| vehicle_state(x).nu).collect();
         let desired: Vec<Option<[f64; 3]>> = (0..n)
-            .map(|i| match (i == li, self.pending_leader) {
+            .map(|i| match (i == li, leader_desired) {
                 (true, Some(d)) => Some(d),
                 _ => f.agents()[i].desired_position(Some(&leader)),
             })
             .collect();
-        self.metrics.record_period(tk, &etas, &nus, &desired);
+        self.metrics.record_period(t, &etas, &nus, &desired);
         for (i, d) in desired.iter().enumerate() {
             self.desired[i] = d.unwrap_or([f64::NAN; 3]);
         }
@@ -323,23 +319,21 @@ impl AuvFormationController {
         let Some(f) = self.formation.as_ref() else {
             return;
         };
-        {
-            for i in 0..n {
-                match (f.failed(i), f.report(i)) {
-                    (false, Some(r)) => {
-                        self.metrics
-                            .record_solve(i, r.elapsed.as_secs_f64(), r.window, r.feasible);
-                    }
-                    _ => self.metrics.record_failure(),
+        for i in 0..n {
+            match (f.failed(i), f.report(i)) {
+                (false, Some(r)) => {
+                    self.metrics
+                        .record_solve(i, r.elapsed.as_secs_f64(), r.window, r.feasible);
                 }
-                let rep = f.report(i);
-                self.commands[i] = f.command(i).unwrap_or([0.0; 5]);
-                self.windows[i] = rep.map_or(0, |r| r.window as i32);
-                self.costs[i] = rep.map_or(0.0, |r| r.cost);
-                self.elapsed[i] = rep.map_or(0.0, |r| r.elapsed.as_secs_f64());
-                self.feasible[i] = rep.is_some_and(|r| r.feasible);
-                self.failed[i] = f.failed(i);
+                _ => self.metrics.record_failure(),
             }
+            let rep = f.report(i);
+            self.commands[i] = f.command(i).unwrap_or([0.0; 5]);
+            self.windows[i] = rep.map_or(0, |r| r.window as i32);
+            self.costs[i] = rep.map_or(0.0, |r| r.cost);
+            self.elapsed[i] = rep.map_or(0.0, |r| r.elapsed.as_secs_f64());
+            self.feasible[i] = rep.is_some_and(|r| r.feasible);
+            self.failed[i] = f.failed(i);
         }
     }
 
@@ -401,11 +395,8 @@ fn apply(
                 position: [c[0], c[1], c[2]],
                 radius: c[3],
             }));
-            let s = VehicleState {
-                eta: [x[0], x[1], x[2], x[3], x[4]],
-                nu: [x[5], x[6], x[7], x[8], x[9]],
-            };
-            f.observe_ahead(i, t, s, &obs, lead).map_err(err)?;
+            f.observe_ahead(i, t, vehicle_state(x), &obs, lead)
+                .map_err(err)?;
         }
     }
     if solve {
@@ -675,7 +666,7 @@ impl Fmi2Model for AuvFormationController {
         if self.compensate {
             let tr = self.k_rec as f64 * tp;
             if t + tol >= tr {
-                self.record(tr)?;
+                self.record(tr, self.pending_leader)?;
                 self.k_rec += 1;
             }
             let tk = self.k_next as f64 * tp;
@@ -711,7 +702,7 @@ impl Fmi2Model for AuvFormationController {
         if self.compensate {
             let tr = self.k_rec as f64 * self.control_period();
             if !self.finalized && (self.time - tr).abs() <= 1e-9 * (1.0 + tr.abs()) {
-                self.record(tr)?;
+                self.record(tr, self.pending_leader)?;
                 self.finalized = true;
             }
             return Ok(());
