@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Compare two summary.json files (simulate's and a co-simulation's): same
 keys in the same order, every value bit for bit equal except the measured
-compute times (tc_mean, tc_max and their per-vehicle lists). Exit 1 on a
+compute times (tc_mean, tc_max, their per-vehicle lists and the wall-time
+tc_wall_mean, tc_wall_max). Exit 1 on a
 difference.
 
     python examples/compare_summaries.py SIMULATE/summary.json COSIM/summary.json
@@ -10,7 +11,8 @@ difference.
 import json
 import sys
 
-TIMING = {"tc_mean", "tc_max", "tc_mean_per_vehicle", "tc_max_per_vehicle"}
+TIMING = {"tc_mean", "tc_max", "tc_mean_per_vehicle", "tc_max_per_vehicle",
+          "tc_wall_mean", "tc_wall_max"}
 
 
 def compare(a, b):
@@ -28,7 +30,7 @@ def main(argv):
         print("summaries differ:\n  " + "\n  ".join(diff))
         return 1
     print(f"summaries identical ({len(a) - len(TIMING)} keys bit for bit; "
-          f"measured compute times differ as wall clocks do: tc_mean {a['tc_mean']:.5f} vs {b['tc_mean']:.5f})")
+          f"measured compute times differ as clocks do: tc_mean {a['tc_mean']:.5f} vs {b['tc_mean']:.5f})")
     return 0
 
 

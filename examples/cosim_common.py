@@ -7,8 +7,9 @@ from the two FMUs through a getter, and a comparison with a reference summary.
 import json
 import math
 
-# Summary keys that are wall-clock measurements (never compared).
-MEASURED = ("tc_mean", "tc_max", "tc_mean_per_vehicle", "tc_max_per_vehicle")
+# Summary keys that are compute-time measurements (never compared).
+MEASURED = ("tc_mean", "tc_max", "tc_mean_per_vehicle", "tc_max_per_vehicle",
+            "tc_wall_mean", "tc_wall_max")
 
 
 def summary(get, n, n_obs):
@@ -27,6 +28,8 @@ def summary(get, n, n_obs):
         "tc_max": cr("metrics.tc_max"),
         "tc_mean_per_vehicle": [cr(f"auv[{i + 1}].metrics.tc_mean") for i in range(n)],
         "tc_max_per_vehicle": [cr(f"auv[{i + 1}].metrics.tc_max") for i in range(n)],
+        "tc_wall_mean": cr("metrics.tc_wall_mean"),
+        "tc_wall_max": cr("metrics.tc_wall_max"),
         "danger_entries": pi("metrics.danger_entries"),
         "danger_time": pr("metrics.danger_time"),
         "min_separation": pr("metrics.min_separation"),

@@ -32,8 +32,11 @@ import tempfile
 import threading
 import time
 
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import cosim_common  # noqa: E402
+
+from fmpy import extract, read_model_description  # noqa: E402
+from fmpy.fmi2 import FMU2Slave  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DEFAULT_PLANT = ROOT / "target" / "fmu" / "AuvFormationPlant.fmu"
@@ -220,35 +223,11 @@ def run(plant_fmu=DEFAULT_PLANT, controller_fmu=DEFAULT_CONTROLLER, out=None, sc
 def read_summary(plant, ctrl, n, n_obs):
     """The summary of the run, keys and order of simulate's summary.json: the
     tracking metrics from the controller, the safety metrics (ground truth at
-    every plant step) from the plant."""
-    cr = lambda name: ctrl.slave.getReal([ctrl.vr(name)])[0]
-    ci = lambda name: ctrl.slave.getInteger([ctrl.vr(name)])[0]
-    cb = lambda name: bool(ctrl.slave.getBoolean([ctrl.vr(name)])[0])
-    pr = lambda name: plant.slave.getReal([plant.vr(name)])[0]
-    pi = lambda name: plant.slave.getInteger([plant.vr(name)])[0]
-    return {
-        "iae": cr("metrics.iae"),
-        "gs": cr("metrics.gs"),
-        "vc": cr("metrics.vc"),
-        "tc_mean": cr("metrics.tc_mean"),
-        "tc_max": cr("metrics.tc_max"),
-        "tc_mean_per_vehicle": [cr(f"auv[{i + 1}].metrics.tc_mean") for i in range(n)],
-        "tc_max_per_vehicle": [cr(f"auv[{i + 1}].metrics.tc_max") for i in range(n)],
-        "danger_entries": pi("metrics.danger_entries"),
-        "danger_time": pr("metrics.danger_time"),
-        "min_separation": pr("metrics.min_separation"),
-        "min_danger_margin": pr("metrics.min_danger_margin"),
-        "min_obstacle_margin": [pr(f"obstacle[{l + 1}].min_margin") for l in range(n_obs)],
-        "goal_error": cr("metrics.goal_error"),
-        "time_to_goal": cr("metrics.time_to_goal"),
-        "goal_reached": cb("metrics.goal_reached"),
-        "path_length": [cr(f"auv[{i + 1}].metrics.path_length") for i in range(n)],
-        "mean_window": cr("metrics.mean_window"),
-        "steps": ci("metrics.steps"),
-        "duration": cr("metrics.duration"),
-        "infeasible_solves": ci("metrics.infeasible_solves"),
-        "failed_solves": ci("metrics.failed_solves"),
-    }
+    every plant step) from the plant (cosim_common.summary's reading)."""
+    def get(component, kind, name):
+        fmu = ctrl if component == "controller" else plant
+        return getattr(fmu.slave, "get" + kind)([fmu.vr(name)])[0]
+    return cosim_common.summary(get, n, n_obs)
 
 
 def trajectory(rows, n, names, danger, T):

@@ -232,9 +232,14 @@ typedef struct {
    */
   uint64_t evaluations;
   /**
-   * Compute time of the solve, s.
+   * Compute time of the solve (wall time), s.
    */
   double elapsed_s;
+  /**
+   * CPU time of the solving thread over the solve, s (its wall time where
+   * the platform has no per-thread clock).
+   */
+  double cpu_s;
   /**
    * Whether the plan respects every danger zone.
    */
@@ -319,13 +324,21 @@ typedef struct {
    */
   double vc;
   /**
-   * Mean computation duty cycle T_CPU/T.
+   * Mean computation duty cycle T_CPU/T (the solving thread's CPU time).
    */
   double tc_mean;
   /**
-   * Largest duty cycle.
+   * Largest duty cycle (CPU time).
    */
   double tc_max;
+  /**
+   * Mean duty cycle by wall time (includes preemption by other work).
+   */
+  double tc_wall_mean;
+  /**
+   * Largest duty cycle by wall time.
+   */
+  double tc_wall_max;
   /**
    * Danger-zone entries (obstacles and vehicles).
    */

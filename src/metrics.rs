@@ -25,14 +25,21 @@ pub struct Summary {
     pub gs: f64,
     /// Velocity consistency (body velocities, SI).
     pub vc: f64,
-    /// Mean computation duty cycle T_CPU/T over all solves.
+    /// Mean computation duty cycle T_CPU/T over all solves (T_CPU the
+    /// solving thread's CPU time: the computation itself, without the time
+    /// other processes held the core).
     pub tc_mean: f64,
-    /// Largest duty cycle of any solve.
+    /// Largest duty cycle of any solve (CPU time).
     pub tc_max: f64,
-    /// Mean Tc per vehicle.
+    /// Mean Tc per vehicle (CPU time).
     pub tc_mean_per_vehicle: Vec<f64>,
-    /// Max Tc per vehicle.
+    /// Max Tc per vehicle (CPU time).
     pub tc_max_per_vehicle: Vec<f64>,
+    /// Mean duty cycle by wall time (includes preemption by other work on
+    /// the machine).
+    pub tc_wall_mean: f64,
+    /// Largest duty cycle by wall time of any solve.
+    pub tc_wall_max: f64,
     /// Danger-zone entries (obstacles and vehicles), count.
     pub danger_entries: u64,
     /// Time spent inside danger zones (summed over pairs), s.
@@ -86,6 +93,8 @@ pub struct MetricsAccumulator {
     tc_sum: Vec<f64>,
     tc_max: Vec<f64>,
     tc_n: Vec<u64>,
+    tc_wall_sum: f64,
+    tc_wall_max: f64,
     window_sum: f64,
     window_n: u64,
     inside: Vec<bool>,
@@ -133,6 +142,8 @@ impl MetricsAccumulator {
             tc_sum: vec![0.0; n],
             tc_max: vec![0.0; n],
             tc_n: vec![0; n],
+            tc_wall_sum: 0.0,
+            tc_wall_max: 0.0,
             window_sum: 0.0,
             window_n: 0,
             inside: vec![false; n * (n_obstacles + n)],
@@ -191,13 +202,23 @@ impl MetricsAccumulator {
         }
     }
 
-    /// Record one solve of vehicle `i`: its wall time in seconds, window, and
-    /// whether the plan was feasible.
-    pub fn record_solve(&mut self, i: usize, seconds: f64, window: usize, feasible: bool) {
-        let tc = seconds / self.dt;
+    /// Record one solve of vehicle `i`: its CPU and wall times in seconds,
+    /// window, and whether the plan was feasible.
+    pub fn record_solve(
+        &mut self,
+        i: usize,
+        cpu_seconds: f64,
+        wall_seconds: f64,
+        window: usize,
+        feasible: bool,
+    ) {
+        let tc = cpu_seconds / self.dt;
         self.tc_sum[i] += tc;
         self.tc_n[i] += 1;
         self.tc_max[i] = self.tc_max[i].max(tc);
+        let tw = wall_seconds / self.dt;
+        self.tc_wall_sum += tw;
+        self.tc_wall_max = self.tc_wall_max.max(tw);
         self.window_sum += window as f64;
         self.window_n += 1;
         if !feasible {
@@ -264,6 +285,8 @@ impl MetricsAccumulator {
                 .map(|i| self.tc_sum[i] / self.tc_n[i].max(1) as f64)
                 .collect(),
             tc_max_per_vehicle: self.tc_max.clone(),
+            tc_wall_mean: self.tc_wall_sum / all_n.max(1) as f64,
+            tc_wall_max: self.tc_wall_max,
             danger_entries: self.entries,
             danger_time: self.danger_time,
             min_separation: finite_or(self.min_sep, 0.0),
@@ -336,11 +359,13 @@ mod tests {
         assert!((s.danger_time - 0.2).abs() < 1e-12);
         assert!((s.min_obstacle_margin[0] + 1.0).abs() < 1e-12);
         assert!((s.min_separation - 10.0).abs() < 1e-12);
-        m.record_solve(0, 0.001, 2, true);
-        m.record_solve(1, 0.003, 1, true);
+        m.record_solve(0, 0.001, 0.002, 2, true);
+        m.record_solve(1, 0.003, 0.004, 1, true);
         let s = m.summary();
         assert!((s.tc_mean - 0.004).abs() < 1e-12);
         assert!((s.tc_max - 0.006).abs() < 1e-12);
+        assert!((s.tc_wall_mean - 0.006).abs() < 1e-12);
+        assert!((s.tc_wall_max - 0.008).abs() < 1e-12);
         assert!((s.mean_window - 1.5).abs() < 1e-12);
     }
 }

@@ -119,6 +119,8 @@ fn same_seed_same_summary_and_threads_do_not_matter() {
         m.tc_max = 0.0;
         m.tc_mean_per_vehicle.clear();
         m.tc_max_per_vehicle.clear();
+        m.tc_wall_mean = 0.0;
+        m.tc_wall_max = 0.0;
         m
     };
     assert_eq!(strip(&a), strip(&b));
@@ -181,6 +183,7 @@ fn leader_sweeps_its_heading_near_the_goal_and_still_arrives() {
 
     let mut off = s.clone();
     off.controller.scan_distance = 0.0;
+    off.controller.scan_departure_distance = 0.0;
     let out = fly(&off, 3, &opts, 1);
     let (lo, hi) = leader_yaw_range(&out);
     assert!(
@@ -188,4 +191,31 @@ fn leader_sweeps_its_heading_near_the_goal_and_still_arrives() {
         "without the sweep the leader looks along the line, yaw {lo:.1}..{hi:.1}°"
     );
     assert!(out.summary.goal_reached, "{:?}", out.summary);
+}
+
+#[test]
+fn leader_sweeps_its_heading_over_the_first_stretch() {
+    // a long path: 100 s cover the departure's 80 m, far from the goal
+    let mut s = short_open_water();
+    s.goal.position = [400.0, 0.0, -100.0];
+    s.simulation.duration = 100.0;
+    let opts = RunOptions {
+        record: true,
+        ..RunOptions::default()
+    };
+    let on = fly(&s, 3, &opts, 1);
+    let (lo, hi) = leader_yaw_range(&on);
+    assert!(
+        lo < -25.0 && hi > 25.0,
+        "departure sweep expected, yaw spanned {lo:.1}..{hi:.1}°"
+    );
+    assert_eq!(on.summary.danger_entries, 0, "{:?}", on.summary);
+    let mut off = s.clone();
+    off.controller.scan_departure_distance = 0.0;
+    let out = fly(&off, 3, &opts, 1);
+    let (lo, hi) = leader_yaw_range(&out);
+    assert!(
+        lo > -5.0 && hi < 5.0,
+        "without it the leader looks along the line, yaw {lo:.1}..{hi:.1}°"
+    );
 }

@@ -20,6 +20,8 @@ fn fly(s: &Scenario, threads: usize) -> Summary {
     m.tc_max = 0.0;
     m.tc_mean_per_vehicle.clear();
     m.tc_max_per_vehicle.clear();
+    m.tc_wall_mean = 0.0;
+    m.tc_wall_max = 0.0;
     m
 }
 

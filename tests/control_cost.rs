@@ -284,3 +284,76 @@ fn observe_ahead_plans_from_the_state_predicted_at_the_lead() {
     }
     assert_eq!(a.broadcast(), before);
 }
+
+#[test]
+fn the_optimizer_objective_is_the_cost_bit_for_bit_when_the_start_changes() {
+    use auv_formation::optim::Objective;
+    let mut p = problem();
+    p.p = 3;
+    p.obstacles.push(ObstacleTerm {
+        center: [20.0, 5.0, -100.0],
+        velocity: [0.1, -0.2, 0.0],
+        radius: 10.0,
+        margin: 1.0,
+    });
+    let plans: [[f64; 15]; 2] = [
+        [
+            0.1, 0.0, -0.2, 0.01, 0.05, 0.3, 0.1, 0.0, -0.02, 0.1, -0.3, 0.2, 0.1, 0.0, -0.1,
+        ],
+        [
+            -0.2, 0.3, 0.1, -0.05, 0.2, 0.0, -0.1, 0.2, 0.03, -0.2, 0.1, 0.0, -0.3, 0.05, 0.3,
+        ],
+    ];
+    // the objective caches the start pose's trigonometry: every change of
+    // the start (pitch, yaw or both) must be seen
+    for (theta, psi) in [(0.0, 0.0), (0.0, 1.1), (0.2, 1.1), (0.2, -2.5), (0.0, 0.0)] {
+        p.start = VehicleState {
+            eta: [1.0, 2.0, -100.0, theta, psi],
+            nu: [1.0, 0.1, 0.0, 0.0, 0.02],
+        };
+        for u in &plans {
+            assert_eq!(
+                p.eval(u).to_bits(),
+                p.cost(u).to_bits(),
+                "θ {theta} ψ {psi}"
+            );
+        }
+    }
+    let bad = [f64::NAN; 15];
+    assert_eq!(p.eval(&bad), f64::INFINITY);
+}
+
+#[test]
+fn dropping_unreachable_neighbors_changes_no_cost_by_a_bit() {
+    let mut p = problem();
+    p.p = 4;
+    p.start = VehicleState {
+        eta: [0.0, 0.0, -100.0, 0.0, 0.3],
+        nu: [1.2, 0.0, 0.0, 0.0, 0.0],
+    };
+    let at = |x: f64, y: f64| NeighborTerm {
+        positions: [[x, y, -100.0]; auv_formation::config::control::MAX_WINDOW],
+        margin: 1.0,
+        band_weight: 1.0,
+    };
+    // 14 m away (within reach: warning 10 m, danger 5 + 1 + band 5, plus
+    // up to 2.5·2 m of travel), 40 m away (out of reach)
+    p.neighbors = vec![at(10.0, 10.0), at(0.0, 40.0), at(-12.0, 3.0)];
+    let mut rng = auv_formation::optim::rng_from_seed(7);
+    let plans: Vec<Vec<f64>> = (0..200)
+        .map(|_| {
+            (0..20)
+                .map(|_| 0.6 * auv_formation::optim::common::unif(&mut rng) - 0.3)
+                .collect()
+        })
+        .collect();
+    let before: Vec<u64> = plans.iter().map(|u| p.cost(u).to_bits()).collect();
+    p.drop_unreachable_neighbors();
+    assert_eq!(
+        p.neighbors.len(),
+        2,
+        "the 40 m neighbour goes, the others stay"
+    );
+    let after: Vec<u64> = plans.iter().map(|u| p.cost(u).to_bits()).collect();
+    assert_eq!(before, after);
+}

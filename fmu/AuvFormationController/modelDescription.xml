@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AuvFormationController" guid="{627e3e51-7e69-3418-fe4f-78db0eb0b481}" description="Distributed MPC of an AUV formation (leader–follower, adaptive prediction window, MLoTFWA optimizer) with moving-obstacle avoidance" author="auv-formation contributors" version="0.1.0" copyright="auv-formation contributors" license="MIT OR Apache-2.0" generationTool="auv_formation 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AuvFormationController" guid="{e8d62120-597f-7b7e-6ab2-3fe2c7dff4c9}" description="Distributed MPC of an AUV formation (leader–follower, adaptive prediction window, MLoTFWA optimizer) with moving-obstacle avoidance" author="auv-formation contributors" version="0.1.0" copyright="auv-formation contributors" license="MIT OR Apache-2.0" generationTool="auv_formation 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AuvFormationController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -1886,10 +1886,10 @@
     <ScalarVariable name="metrics.vc" valueReference="615" description="VC: mean ‖ν_i − ν_leader‖² per vehicle and sample (SI)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="metrics.tc_mean" valueReference="616" description="Mean duty cycle T_CPU/T over all solves" causality="output" variability="continuous">
+    <ScalarVariable name="metrics.tc_mean" valueReference="616" description="Mean duty cycle T_CPU/T over all solves (the solving thread&apos;s CPU time)" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="metrics.tc_max" valueReference="617" description="Largest duty cycle of any solve" causality="output" variability="continuous">
+    <ScalarVariable name="metrics.tc_max" valueReference="617" description="Largest duty cycle T_CPU/T of any solve" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <ScalarVariable name="metrics.goal_error" valueReference="618" description="Leader&apos;s distance to the goal at the last sample" causality="output" variability="continuous">
@@ -1945,6 +1945,12 @@
     </ScalarVariable>
     <ScalarVariable name="delay_compensation" valueReference="635" description="The master passes this FMU&apos;s outputs to the plant one communication step late (Jacobi stepping: libcosim, ecos, SSP readers): sample the plant one step before each control instant k·T and plan from the state predicted at k·T, so the command reaches the plant on time (the metrics are still recorded at k·T). false: sample at k·T (Gauss–Seidel, controller stepped first)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="metrics.tc_wall_mean" valueReference="636" description="Mean duty cycle by wall time over all solves (includes the time other work held the core)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="metrics.tc_wall_max" valueReference="637" description="Largest duty cycle by wall time of any solve" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -2102,6 +2108,8 @@
       <Unknown index="633" dependencies=""/>
       <Unknown index="634" dependencies=""/>
       <Unknown index="635" dependencies=""/>
+      <Unknown index="637" dependencies=""/>
+      <Unknown index="638" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="9"/>
@@ -2257,6 +2265,8 @@
       <Unknown index="633"/>
       <Unknown index="634"/>
       <Unknown index="635"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

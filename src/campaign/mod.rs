@@ -112,7 +112,8 @@ pub struct Row {
     pub goal_reached: bool,
     /// IAE, m (NaN after a run error).
     pub iae: f64,
-    /// Largest Tc of any solve (wall time; NaN after a run error).
+    /// Largest Tc of any solve (CPU time of the solving thread; NaN after a
+    /// run error).
     pub tc_max: f64,
     /// Distance from the goal to the nearest obstacle danger-zone boundary
     /// at the end of the run, m (negative: the goal lay inside a zone, so a
@@ -235,7 +236,7 @@ pub struct CampaignSummary {
     pub goal_blocked: usize,
     /// Mean IAE over the scenarios that ran, m.
     pub iae_mean: f64,
-    /// Largest Tc of the campaign.
+    /// Largest Tc of the campaign (CPU time).
     pub tc_max: f64,
     /// Ids of the failing scenarios (saved under `failures/`).
     pub failures: Vec<u64>,
@@ -307,7 +308,7 @@ impl CampaignSummary {
             self.goal_blocked
         );
         t += &format!("| mean IAE (m) | {:.3} |\n", self.iae_mean);
-        t += &format!("| Tc max (wall time) | {:.4} |\n", self.tc_max);
+        t += &format!("| Tc max (CPU time) | {:.4} |\n", self.tc_max);
         t += &format!("| run errors | {} |\n", self.errors.len());
         t += &format!("| failing scenarios | {} |\n", self.failures.len());
         if !self.failures.is_empty() {

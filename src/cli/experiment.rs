@@ -258,14 +258,21 @@ fn tables(cells: &[Vec<Cell>], seeds: u64) -> (String, Vec<Vec<String>>) {
     for oi in 0..3 {
         md += &quality_line("9", oi, 2, OPTIMIZERS[oi], &PAPER_T9[oi]);
     }
-    md += "\n## Table 10 — computation duty cycle Tc (mean per solve; max in brackets)\n\n| optimizer | P = 1 (ours) | paper | P = 2 (ours) | paper | adaptive (ours) | paper |\n|---|---|---|---|---|---|---|\n";
+    md += "\n## Table 10 — computation duty cycle Tc (solving thread's CPU time / T: mean per solve; max in brackets, then the max by wall time)\n\n| optimizer | P = 1 (ours) | paper | P = 2 (ours) | paper | adaptive (ours) | paper |\n|---|---|---|---|---|---|---|\n";
     for oi in 0..3 {
         let mut line = format!("| {} |", OPTIMIZERS[oi]);
         for wi in 0..3 {
             let c = &cells[oi][wi];
             let (_, _, _, tc, _) = row("10", oi, wi, c);
             let mx = c.runs.iter().map(|m| m.tc_max).fold(0.0, f64::max);
-            line += &format!(" {} [{:.4}] | {} |", pm(tc, 4), mx, PAPER_T10[oi][wi]);
+            let wall = c.runs.iter().map(|m| m.tc_wall_max).fold(0.0, f64::max);
+            line += &format!(
+                " {} [{:.4}; wall {:.4}] | {} |",
+                pm(tc, 4),
+                mx,
+                wall,
+                PAPER_T10[oi][wi]
+            );
         }
         md += &line;
         md += "\n";

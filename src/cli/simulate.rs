@@ -286,8 +286,12 @@ pub fn summary_markdown(s: &Scenario, m: &Summary) -> String {
     t += &format!("| IAE (m) | {:.3} |\n", m.iae);
     t += &format!("| GS (°/step) | {:.3} |\n", m.gs);
     t += &format!("| VC | {:.3} |\n", m.vc);
-    t += &format!("| Tc mean | {:.5} |\n", m.tc_mean);
-    t += &format!("| Tc max | {:.5} |\n", m.tc_max);
+    t += &format!("| Tc mean (CPU time) | {:.5} |\n", m.tc_mean);
+    t += &format!("| Tc max (CPU time) | {:.5} |\n", m.tc_max);
+    t += &format!(
+        "| Tc by wall time, mean / max | {:.5} / {:.5} |\n",
+        m.tc_wall_mean, m.tc_wall_max
+    );
     t += &format!(
         "| danger-zone entries | {} ({:.2} s inside) |\n",
         m.danger_entries, m.danger_time

@@ -22,6 +22,19 @@ pub enum WindowMode {
     Fixed,
 }
 
+/// How the leader's reference is displaced round the known obstacles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DetourMode {
+    /// Per obstacle crossing the line, the cheapest of four ways round
+    /// (down, up, right, left), blended over `detour_ramp`.
+    Ways,
+    /// A shortest displacement profile through the free space of all known
+    /// zones at once: dynamic programming over a lattice of lateral and
+    /// vertical offsets at stations along the line (`docs/method.md` §4).
+    Lattice,
+}
+
 /// How the adaptive window's real value (Eq. 30) becomes an integer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -96,6 +109,8 @@ pub struct ControlConfig {
     /// (from the followers' offsets), so the whole formation clears the zone,
     /// not only the leader.
     pub detour_footprint: bool,
+    /// The detour planner: `"ways"` or `"lattice"`.
+    pub detour_planner: DetourMode,
     /// The leader's yaw reference follows the horizontal direction of its
     /// reference velocity (look where you go) instead of the straight line
     /// to the goal; followers copy the leader's broadcast attitude.
@@ -106,6 +121,12 @@ pub struct ControlConfig {
     /// obstacle drifting in from the side would otherwise go unseen; m,
     /// 0 = off. Followers copy the leader's attitude, so they sweep too.
     pub scan_distance: f64,
+    /// Over this first path length after the start the leader sweeps its
+    /// heading too (half-width `scan_amplitude_deg`), so the formation
+    /// looks at the sides of its first stretch, where an obstacle close
+    /// beside the start would otherwise never enter a forward cone; m,
+    /// 0 = off.
+    pub scan_departure_distance: f64,
     /// Half-width of the sweep while moving, degrees.
     pub scan_amplitude_deg: f64,
     /// Half-width of the sweep while holding at the goal, degrees (180 =
@@ -198,8 +219,10 @@ impl Default for ControlConfig {
             detour_lateral_cost: 1.0,
             detour_vertical_cost: 4.0,
             detour_footprint: true,
+            detour_planner: DetourMode::Lattice,
             heading_along_motion: true,
             scan_distance: 100.0,
+            scan_departure_distance: 80.0,
             scan_amplitude_deg: 45.0,
             scan_hold_amplitude_deg: 180.0,
             scan_rate_deg: 6.0,
@@ -307,6 +330,8 @@ impl ControlConfig {
         }
         self.scan_distance
             .non_negative("controller.scan_distance")?;
+        self.scan_departure_distance
+            .non_negative("controller.scan_departure_distance")?;
         for (v, f) in [
             (self.scan_amplitude_deg, "controller.scan_amplitude_deg"),
             (

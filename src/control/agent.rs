@@ -159,6 +159,9 @@ pub struct StepReport {
     pub evaluations: u64,
     /// Wall time of the solve (problem set-up + optimization).
     pub elapsed: Duration,
+    /// CPU time of the solving thread over the same span (the wall time
+    /// where the platform has no per-thread clock).
+    pub cpu: Duration,
     /// Whether the applied plan satisfies the danger-zone constraint.
     pub feasible: bool,
     /// Whether the leader's broadcast was stale (followers only).
@@ -310,7 +313,10 @@ impl Agent {
                 .collect();
             let f = detour.footprint_of(&offsets);
             detour.set_footprint(f);
+            let back = detour.back_extent_of(&offsets);
+            detour.set_back_extent(back);
         }
+        detour.set_lattice(cfg.detour_planner == crate::config::control::DetourMode::Lattice);
         Ok(Agent {
             index,
             leader,
@@ -613,6 +619,7 @@ impl Agent {
     /// plan. The previous command is kept on error.
     pub fn solve(&mut self, broadcasts: &[Broadcast]) -> Result<StepReport> {
         let t0 = Instant::now();
+        let cpu0 = cpu_time::ThreadTime::try_now().ok();
         let Some(state) = self.state else {
             return Err(Error::InvalidState(
                 "solve called before the first observation".into(),
@@ -704,6 +711,7 @@ impl Agent {
             }
             prob.neighbors.push(n);
         }
+        prob.drop_unreachable_neighbors();
 
         // references
         let mut leader_stale = false;
@@ -728,7 +736,8 @@ impl Agent {
                             },
                     });
                 }
-                self.detour.update(s_now, &self.detour_obstacles);
+                self.detour
+                    .update_from(s_now, self.displacement, &self.detour_obstacles);
                 // the displacement moves towards the detour at most at
                 // `detour_rate`, so a changed detour never jerks the leader
                 let rate = cfg.detour_rate * dt;
@@ -748,8 +757,8 @@ impl Agent {
                 };
                 // near the goal, sweep the heading (see `scan_distance`)
                 let scan_on = cfg.heading_along_motion
-                    && cfg.scan_distance > 0.0
-                    && path_len - s_now < cfg.scan_distance;
+                    && ((cfg.scan_distance > 0.0 && path_len - s_now < cfg.scan_distance)
+                        || s_now < cfg.scan_departure_distance);
                 let scan_target = match (scan_on, self.s_ref >= path_len) {
                     (false, _) => 0.0,
                     (true, false) => cfg.scan_amplitude_deg.to_radians(),
@@ -942,12 +951,14 @@ impl Agent {
         self.plan_time = t;
         self.window = p;
         self.command.copy_from_slice(&best[..5]);
+        let elapsed = t0.elapsed();
         let rep = StepReport {
             window: p,
             cost,
             terms,
             evaluations: report.evaluations,
-            elapsed: t0.elapsed(),
+            elapsed,
+            cpu: cpu0.and_then(|c| c.try_elapsed().ok()).unwrap_or(elapsed),
             feasible: terms.violation == 0.0,
             leader_stale,
         };

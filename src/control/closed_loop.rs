@@ -397,9 +397,13 @@ pub fn run(
         }
         for i in 0..n {
             match (formation.failed(i), formation.report(i)) {
-                (false, Some(r)) => {
-                    metrics.record_solve(i, r.elapsed.as_secs_f64(), r.window, r.feasible)
-                }
+                (false, Some(r)) => metrics.record_solve(
+                    i,
+                    r.cpu.as_secs_f64(),
+                    r.elapsed.as_secs_f64(),
+                    r.window,
+                    r.feasible,
+                ),
                 _ => metrics.record_failure(),
             }
         }

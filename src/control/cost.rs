@@ -171,6 +171,9 @@ pub struct Problem {
     pub obstacles: Vec<ObstacleTerm>,
     /// Other vehicles considered (capacity reserved once).
     pub neighbors: Vec<NeighborTerm>,
+    /// The start pose's (θ, ψ) bits and their sines and cosines, cached
+    /// across the evaluations of one solve (see [`Problem::start_trig`]).
+    trig_cache: ([u64; 2], [f64; 4]),
 }
 
 impl Problem {
@@ -187,7 +190,20 @@ impl Problem {
             ref_att: [[0.0; 2]; MAX_WINDOW],
             obstacles: Vec::with_capacity(32),
             neighbors: Vec::with_capacity(32),
+            trig_cache: ([0.0f64.to_bits(); 2], [0.0, 1.0, 0.0, 1.0]),
         }
+    }
+
+    /// sin θ, cos θ, sin ψ, cos ψ of the start pose, recomputed only when
+    /// the start's angles changed since the last call (every plan of a solve
+    /// starts from the same pose; the result is the same bits as computing
+    /// them afresh).
+    fn start_trig(&mut self) -> [f64; 4] {
+        let key = [self.start.eta[3].to_bits(), self.start.eta[4].to_bits()];
+        if key != self.trig_cache.0 {
+            self.trig_cache = (key, crate::plant::kinematics::pose_trig(&self.start.eta));
+        }
+        self.trig_cache.1
     }
 
     /// Roll the plan `u` (5P values) through the model; `out[j]` receives the
@@ -200,8 +216,51 @@ impl Problem {
         }
     }
 
+    /// Drop the neighbours no plan can come near: every term of a neighbour
+    /// (its κ, the hard constraint, the band) is zero while the predicted
+    /// point stays beyond max(warning distance, danger distance + margin +
+    /// band), and within the window the point moves at most the model's top
+    /// speed × time from the start. Dropping them saves their arithmetic in
+    /// every evaluation and changes no cost by a single bit.
+    pub fn drop_unreachable_neighbors(&mut self) {
+        let m = &self.model;
+        let vmax2: f64 = (0..3)
+            .map(|d| {
+                let v = m.nu_max[d]
+                    .abs()
+                    .max(m.nu_min[d].abs())
+                    .max(self.start.nu[d].abs());
+                v * v
+            })
+            .sum();
+        let vmax = vmax2.sqrt();
+        let y0 = [
+            self.start.eta[0] + self.correction[0],
+            self.start.eta[1] + self.correction[1],
+            self.start.eta[2] + self.correction[2],
+        ];
+        let [vd, vw] = self.weights.vehicle_zones;
+        let vb = self.weights.bands[1];
+        let (p, dt) = (self.p.min(MAX_WINDOW), m.dt);
+        self.neighbors.retain(|n| {
+            let reach = vw.max(vd + n.margin + vb);
+            (0..p).any(|j| {
+                let q = &n.positions[j];
+                let d = ((q[0] - y0[0]).powi(2) + (q[1] - y0[1]).powi(2) + (q[2] - y0[2]).powi(2))
+                    .sqrt();
+                // a metre of slack covers every rounding of the bound
+                d - vmax * dt * (j + 1) as f64 <= reach + 1.0
+            })
+        });
+    }
+
     /// The cost terms of plan `u` (5P values).
     pub fn terms(&self, u: &[f64]) -> Terms {
+        self.terms_from(u, &crate::plant::kinematics::pose_trig(&self.start.eta))
+    }
+
+    /// [`Problem::terms`] with the start pose's sines and cosines given.
+    fn terms_from(&self, u: &[f64], trig0: &[f64; 4]) -> Terms {
         let w = &self.weights;
         let dt = self.model.dt;
         let [g1, g2, eps] = w.g;
@@ -215,7 +274,11 @@ impl Problem {
         for j in 0..p {
             let uc = &u[5 * j..5 * j + 5];
             let (th0, ps0) = (s.eta[3], s.eta[4]);
-            let (rate, excess) = self.model.step_excess(&mut s, uc);
+            let (rate, excess) = if j == 0 {
+                self.model.step_excess_trig(&mut s, uc, trig0)
+            } else {
+                self.model.step_excess(&mut s, uc)
+            };
             t.saturation += excess;
             let y = [
                 s.eta[0] + self.correction[0],
@@ -322,7 +385,13 @@ impl Problem {
 }
 
 impl crate::optim::Objective for Problem {
+    /// [`Problem::cost`], with the start pose's trigonometry cached across
+    /// the calls of a solve (the same bits).
     fn eval(&mut self, x: &[f64]) -> f64 {
-        self.cost(x)
+        if x.iter().any(|v| !v.is_finite()) {
+            return f64::INFINITY;
+        }
+        let trig0 = self.start_trig();
+        self.terms_from(x, &trig0).total(&self.weights)
     }
 }

@@ -13,6 +13,29 @@
 //! into another known obstacle is chosen, and kept for that track
 //! (hysteresis), and the displacement is blended in and out over
 //! `detour_ramp` metres with a smoothstep.
+//!
+//! That per-obstacle choice cannot plan through clutter: round one obstacle
+//! into the next, or two neighbours asking for opposite sides. The
+//! **lattice** mode plans through all known zones at once: stations every
+//! 8 m along the line from the leader's progress up to 160 m ahead, at each
+//! a grid of lateral (±96 m) and vertical (±32 m) offsets 4 m apart; from
+//! one station to the next the offset moves by at most three grid steps
+//! laterally and two vertically (slopes 1.5 and 1), except from the
+//! reference's current displacement to the first station, which may move
+//! any distance (the displacement rate `detour_rate` limits how fast the
+//! reference makes it, so a late-seen zone can still be cleared). Dynamic
+//! programming finds the profile of least cost: per metre of change and,
+//! weakly, per metre of displacement held (both weighted by
+//! `detour_lateral_cost` / `detour_vertical_cost`), a small pull towards the
+//! previous plan (so near-equal sides do not flip), a return to the line at
+//! the goal, and a large penalty (growing with depth) for a station whose
+//! formation cross-section (the leader's offset grown by the formation's
+//! extent on every side, and behind it along the line) meets a grown zone —
+//! a penalty, not a prohibition, so a plan always exists and the least
+//! intrusion wins when every way is shut. The formation's extent shrinks to
+//! the leader's point over the last `detour_ramp` metres, and the goal's
+//! station carries no zone penalty, so the reference always ends at the goal
+//! (the MPC's constraints keep the vehicles out of a zone that covers it).
 
 /// One displacement of the reference.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,7 +75,41 @@ pub struct DetourPlanner {
     fade_slope: f64,
     choices: Vec<(u32, usize)>,
     detours: Vec<Detour>,
+    lattice: bool,
+    back: f64,
+    plan: Vec<[f64; 3]>,
+    prev_plan: Vec<[f64; 3]>,
+    obs: Vec<[f64; 4]>,
+    cost: Vec<f64>,
+    from: Vec<u16>,
+    node_cost: Vec<f64>,
+    row: Vec<(f64, u16)>,
 }
+
+/// Lattice: distance between stations along the line, m.
+const STATION: f64 = 8.0;
+/// Lattice: stations planned beyond the first (160 m ahead).
+const STATIONS: usize = 20;
+/// Lattice: lateral grid step and half-count (±96 m).
+const LAT_STEP: f64 = 4.0;
+const LAT_N: i32 = 24;
+/// Lattice: vertical grid step and half-count (±32 m).
+const VERT_STEP: f64 = 4.0;
+const VERT_N: i32 = 8;
+/// Lattice: the most grid steps the offset moves from one station to the
+/// next, laterally (a slope of 1.5) and vertically (1.0).
+const LAT_MOVE: usize = 3;
+const VERT_MOVE: usize = 2;
+/// Lattice: cost per metre along the line of each metre of (weighted)
+/// displacement held.
+const HOLD_WEIGHT: f64 = 0.1;
+/// Lattice: cost per station of each metre away from the previous plan.
+const HYSTERESIS: f64 = 0.3;
+/// Lattice: cost per metre of displacement left at the goal.
+const GOAL_WEIGHT: f64 = 50.0;
+/// Lattice: penalty of a station meeting a zone, and per metre of depth.
+const BLOCKED: f64 = 1e5;
+const BLOCKED_DEPTH: f64 = 1e3;
 
 impl DetourPlanner {
     /// For the line of `length` m from `start` along unit vector `dir`,
@@ -99,7 +156,43 @@ impl DetourPlanner {
             fade_slope: f64::INFINITY,
             choices: Vec::with_capacity(16),
             detours: Vec::with_capacity(16),
+            lattice: false,
+            back: 0.0,
+            plan: Vec::with_capacity(STATIONS + 1),
+            prev_plan: Vec::with_capacity(STATIONS + 1),
+            obs: Vec::with_capacity(16),
+            cost: Vec::new(),
+            from: Vec::new(),
+            node_cost: Vec::new(),
+            row: Vec::new(),
         }
+    }
+
+    /// Plan through the free space of all known zones (the lattice mode of
+    /// the module documentation) instead of choosing a way round each.
+    pub fn set_lattice(&mut self, on: bool) {
+        self.lattice = on;
+    }
+
+    /// The formation's extent behind the leader along the line, m (the
+    /// lattice checks a zone against the whole formation's length).
+    pub fn set_back_extent(&mut self, back: f64) {
+        self.back = back.max(0.0);
+    }
+
+    /// The formation's extent behind the leader along the line from the
+    /// followers' earth-frame offsets, m (≥ 0).
+    pub fn back_extent_of(&self, offsets: &[[f64; 3]]) -> f64 {
+        offsets
+            .iter()
+            .map(|o| -dot(*o, self.dir))
+            .fold(0.0f64, f64::max)
+    }
+
+    /// The lattice plan: (along-path position, lateral, vertical offset) per
+    /// station, m (empty in the per-obstacle mode or before an update).
+    pub fn lattice_plan(&self) -> &[[f64; 3]] {
+        &self.plan
     }
 
     /// The formation's extent about the leader from the followers' earth-frame
@@ -140,7 +233,23 @@ impl DetourPlanner {
     /// Recompute the detours from the obstacles; `s_now` is the leader's
     /// progress along the line (obstacles well behind it are ignored).
     pub fn update(&mut self, s_now: f64, obstacles: &[DetourObstacle]) {
+        let current = self.offset(s_now);
+        self.update_from(s_now, current, obstacles);
+    }
+
+    /// As [`DetourPlanner::update`], with the reference's current
+    /// displacement `current` (earth frame): the lattice plan starts there
+    /// (the per-obstacle mode ignores it).
+    pub fn update_from(&mut self, s_now: f64, current: [f64; 3], obstacles: &[DetourObstacle]) {
         self.detours.clear();
+        if self.lattice {
+            self.update_lattice(
+                s_now,
+                [dot(current, self.lat), dot(current, self.vert)],
+                obstacles,
+            );
+            return;
+        }
         for o in obstacles {
             let rel = sub(o.center, self.start);
             let s_c = dot(rel, self.dir);
@@ -218,6 +327,14 @@ impl DetourPlanner {
     /// axis (lateral, vertical) the largest weighted displacement of any
     /// detour, so overlapping detours blend continuously.
     pub fn offset(&self, s: f64) -> [f64; 3] {
+        if self.lattice {
+            let [a, b] = interpolate(&self.plan, s);
+            return [
+                self.lat[0] * a + self.vert[0] * b,
+                self.lat[1] * a + self.vert[1] * b,
+                self.lat[2] * a + self.vert[2] * b,
+            ];
+        }
         let biggest = self
             .detours
             .iter()
@@ -252,6 +369,200 @@ impl DetourPlanner {
             self.lat[2] * la + self.vert[2] * ve,
         ]
     }
+}
+
+impl DetourPlanner {
+    /// Add to `node_cost` (one station's grid) the penalty of every grid
+    /// point where the formation's cross-section at station `s`, the leader
+    /// displaced by the point's offsets, meets a grown zone.
+    ///
+    /// Over the last `ramp` metres before the goal the formation's extent
+    /// shrinks linearly to none: at the goal only the leader's own point
+    /// counts (the followers end at their offsets round the goal, each
+    /// keeping out of the zones by its own constraint), so a zone beside the
+    /// goal does not hold the reference off it.
+    fn stamp_zones(&mut self, s: f64) {
+        let shrink = ((self.length - s) / self.ramp).clamp(0.0, 1.0);
+        let [fl, fr, fu, fd] = self.footprint.map(|f| f * shrink);
+        let back = self.back * shrink;
+        let nb = (2 * VERT_N + 1) as usize;
+        let (lo, hi) = (s - back - 0.5 * STATION, s + 0.5 * STATION);
+        for &[so, ao, bo, r] in &self.obs {
+            let ds = if so < lo {
+                lo - so
+            } else if so > hi {
+                so - hi
+            } else {
+                0.0
+            };
+            if ds >= r {
+                continue;
+            }
+            let r2 = r * r - ds * ds;
+            let rs = r2.sqrt();
+            // grid points whose cross-section can reach the zone
+            let i_lo = (((ao - rs - fl) / LAT_STEP).floor() as i32 + LAT_N).max(0);
+            let i_hi = (((ao + rs + fr) / LAT_STEP).ceil() as i32 + LAT_N).min(2 * LAT_N);
+            let j_lo = (((bo - rs - fu) / VERT_STEP).floor() as i32 + VERT_N).max(0);
+            let j_hi = (((bo + rs + fd) / VERT_STEP).ceil() as i32 + VERT_N).min(2 * VERT_N);
+            for i in i_lo..=i_hi {
+                let a = (i - LAT_N) as f64 * LAT_STEP;
+                let da = (a - fr - ao).max(ao - (a + fl)).max(0.0);
+                for j in j_lo..=j_hi {
+                    let b = (j - VERT_N) as f64 * VERT_STEP;
+                    let db = (b - fd - bo).max(bo - (b + fu)).max(0.0);
+                    let d2 = da * da + db * db;
+                    if d2 < r2 {
+                        self.node_cost[i as usize * nb + j as usize] +=
+                            BLOCKED + BLOCKED_DEPTH * (rs - d2.sqrt());
+                    }
+                }
+            }
+        }
+    }
+
+    fn update_lattice(&mut self, s_now: f64, start: [f64; 2], obstacles: &[DetourObstacle]) {
+        let (cl, cv) = (self.costs[0], self.costs[1]);
+        let s0 = s_now.clamp(0.0, self.length);
+        let ks = (((self.length - s0) / STATION).ceil() as usize).clamp(1, STATIONS);
+        let stations = ks + 1;
+        let length = self.length;
+        let s_of = move |k: usize| (s0 + k as f64 * STATION).min(length);
+        let reaches_goal = s0 + ks as f64 * STATION >= self.length;
+        std::mem::swap(&mut self.plan, &mut self.prev_plan);
+        self.plan.clear();
+        self.obs.clear();
+        for o in obstacles {
+            let rel = sub(o.center, self.start);
+            let (so, ao, bo) = (dot(rel, self.dir), dot(rel, self.lat), dot(rel, self.vert));
+            if so + o.clear < s0 - self.back - STATION {
+                continue;
+            }
+            self.obs.push([so, ao, bo, o.clear]);
+        }
+        let na = (2 * LAT_N + 1) as usize;
+        let nb = (2 * VERT_N + 1) as usize;
+        let nodes = na * nb;
+        let grid_a = |i: usize| (i as i32 - LAT_N) as f64 * LAT_STEP;
+        let grid_b = |j: usize| (j as i32 - VERT_N) as f64 * VERT_STEP;
+        let [a_start, b_start] = start;
+        self.cost.clear();
+        self.cost.resize(stations * nodes, f64::INFINITY);
+        self.from.clear();
+        self.from.resize(stations * nodes, 0);
+        self.node_cost.resize(nodes, 0.0);
+        self.row.resize(nodes, (0.0, 0));
+        for k in 1..stations {
+            let s = s_of(k);
+            let ds = s - s_of(k - 1);
+            let [pa, pb] = if self.prev_plan.is_empty() {
+                [0.0, 0.0]
+            } else {
+                interpolate(&self.prev_plan, s)
+            };
+            let goal = k + 1 == stations && reaches_goal;
+            for i in 0..na {
+                let a = grid_a(i);
+                for j in 0..nb {
+                    let b = grid_b(j);
+                    let held = cl * a.abs() + cv * b.abs();
+                    let mut c = ds * HOLD_WEIGHT * held
+                        + HYSTERESIS * (cl * (a - pa).abs() + cv * (b - pb).abs());
+                    if goal {
+                        c += GOAL_WEIGHT * held;
+                    }
+                    self.node_cost[i * nb + j] = c;
+                }
+            }
+            // the goal itself is where the reference must end: the MPC's
+            // constraints keep the vehicles out of a zone that covers it
+            if !goal {
+                self.stamp_zones(s);
+            }
+            if k == 1 {
+                // from the current displacement, any move (the reference's
+                // displacement rate limits how fast it is made)
+                for i in 0..na {
+                    for j in 0..nb {
+                        let n = i * nb + j;
+                        self.cost[nodes + n] = cl * (grid_a(i) - a_start).abs()
+                            + cv * (grid_b(j) - b_start).abs()
+                            + self.node_cost[n];
+                    }
+                }
+                continue;
+            }
+            // min-plus over the moves, one axis at a time (the move's cost is
+            // the sum of its lateral and vertical parts)
+            let prev = &self.cost[(k - 1) * nodes..k * nodes];
+            for i in 0..na {
+                for j in 0..nb {
+                    let mut best = (f64::INFINITY, 0u16);
+                    let lo = i.saturating_sub(LAT_MOVE);
+                    for pi in lo..=(i + LAT_MOVE).min(na - 1) {
+                        let c = prev[pi * nb + j] + cl * LAT_STEP * pi.abs_diff(i) as f64;
+                        if c < best.0 {
+                            best = (c, (pi * nb + j) as u16);
+                        }
+                    }
+                    self.row[i * nb + j] = best;
+                }
+            }
+            for i in 0..na {
+                for j in 0..nb {
+                    let mut best = (f64::INFINITY, 0u16);
+                    let lo = j.saturating_sub(VERT_MOVE);
+                    for pj in lo..=(j + VERT_MOVE).min(nb - 1) {
+                        let (c, q) = self.row[i * nb + pj];
+                        let c = c + cv * VERT_STEP * pj.abs_diff(j) as f64;
+                        if c < best.0 {
+                            best = (c, q);
+                        }
+                    }
+                    let n = i * nb + j;
+                    self.cost[k * nodes + n] = best.0 + self.node_cost[n];
+                    self.from[k * nodes + n] = best.1;
+                }
+            }
+        }
+        // back along the cheapest profile
+        let lastc = &self.cost[(stations - 1) * nodes..];
+        let mut n = (0..nodes)
+            .min_by(|&x, &y| lastc[x].total_cmp(&lastc[y]))
+            .unwrap_or(0);
+        self.plan.resize(stations, [0.0; 3]);
+        for k in (1..stations).rev() {
+            self.plan[k] = [s_of(k), grid_a(n / nb), grid_b(n % nb)];
+            n = self.from[k * nodes + n] as usize;
+        }
+        self.plan[0] = [s0, a_start, b_start];
+    }
+}
+
+/// The (lateral, vertical) offset of a lattice plan at `s` (linear between
+/// stations, held beyond its ends; 0 for an empty plan).
+fn interpolate(plan: &[[f64; 3]], s: f64) -> [f64; 2] {
+    let (Some(first), Some(last)) = (plan.first(), plan.last()) else {
+        return [0.0, 0.0];
+    };
+    if s >= last[0] {
+        return [last[1], last[2]];
+    }
+    if s <= first[0] {
+        return [first[1], first[2]];
+    }
+    for w in plan.windows(2) {
+        let (p, q) = (w[0], w[1]);
+        if s <= q[0] {
+            let u = if q[0] > p[0] {
+                (s - p[0]) / (q[0] - p[0])
+            } else {
+                1.0
+            };
+            return [p[1] + u * (q[1] - p[1]), p[2] + u * (q[2] - p[2])];
+        }
+    }
+    [last[1], last[2]]
 }
 
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
@@ -352,5 +663,131 @@ mod tests {
         // fade length 40 / 0.5 = 80 m: at 40 m before the end, half faded
         let d = q.offset(160.0);
         assert!((d[1].abs() - 20.0).abs() < 1e-6, "{d:?}");
+    }
+}
+#[cfg(test)]
+mod lattice_tests {
+    use super::*;
+
+    fn planner(length: f64) -> DetourPlanner {
+        let mut p = DetourPlanner::with_costs(
+            [0.0, 0.0, -100.0],
+            [1.0, 0.0, 0.0],
+            length,
+            60.0,
+            [1.0, 4.0],
+            [20.0, 20.0, 0.0, 0.0],
+        );
+        p.set_lattice(true);
+        p.set_back_extent(20.0);
+        p
+    }
+
+    /// Whether the formation's cross-section (footprint and back extent,
+    /// shrinking near the goal as the planner's) at every metre of the plan
+    /// is clear of every zone.
+    fn clear_along(p: &DetourPlanner, obs: &[DetourObstacle], from: f64, to: f64) -> bool {
+        let mut q = p.clone();
+        q.obs = obs
+            .iter()
+            .map(|o| {
+                let rel = sub(o.center, q.start);
+                [dot(rel, q.dir), dot(rel, q.lat), dot(rel, q.vert), o.clear]
+            })
+            .collect();
+        let mut s = from;
+        while s <= to {
+            let d = p.offset(s);
+            let (a, b) = (dot(d, p.lat), dot(d, p.vert));
+            let nb = (2 * VERT_N + 1) as usize;
+            q.node_cost.clear();
+            q.node_cost.resize((2 * LAT_N + 1) as usize * nb, 0.0);
+            // evaluate the exact offset: shift the zones instead of the grid
+            let shifted: Vec<[f64; 4]> = q
+                .obs
+                .iter()
+                .map(|&[so, ao, bo, r]| [so, ao - a, bo - b, r])
+                .collect();
+            let keep = std::mem::replace(&mut q.obs, shifted);
+            q.stamp_zones(s);
+            q.obs = keep;
+            if q.node_cost[LAT_N as usize * nb + VERT_N as usize] > 0.0 {
+                return false;
+            }
+            s += 1.0;
+        }
+        true
+    }
+
+    #[test]
+    fn goes_round_an_obstacle_with_the_whole_formation_and_back_to_the_line() {
+        let mut p = planner(300.0);
+        let o = [DetourObstacle {
+            track: 0,
+            center: [80.0, 0.0, -100.0],
+            clear: 45.0,
+        }];
+        // (the check itself: the straight line meets the zone)
+        assert!(!clear_along(&p, &o, 8.0, 160.0));
+        p.update(0.0, &o);
+        // lateral metres are cheaper than vertical ones: round the side,
+        // by the zone plus the formation's 20 m
+        let d = p.offset(80.0);
+        assert!(d[1].abs() >= 65.0 && d[2].abs() < 1e-9, "{d:?}");
+        assert!(clear_along(&p, &o, 8.0, 160.0));
+        // well past it, back on the line
+        let end = p.lattice_plan().last().unwrap();
+        assert!(end[1].abs() <= 20.0, "{end:?}");
+    }
+
+    #[test]
+    fn threads_clutter_that_asks_for_opposite_ways_round() {
+        // two zones either side of the line that each would push the
+        // formation across the other: the plan keeps the formation clear of
+        // both (here by going round both on one side)
+        let obs = [
+            DetourObstacle {
+                track: 0,
+                center: [70.0, 25.0, -100.0],
+                clear: 40.0,
+            },
+            DetourObstacle {
+                track: 1,
+                center: [90.0, -30.0, -100.0],
+                clear: 40.0,
+            },
+        ];
+        let mut p = planner(400.0);
+        p.update(0.0, &obs);
+        assert!(clear_along(&p, &obs, 8.0, 160.0), "{:?}", p.lattice_plan());
+    }
+
+    #[test]
+    fn a_late_zone_is_left_in_one_move_and_the_plan_ends_at_the_goal() {
+        let mut p = planner(120.0);
+        // the reference now displaced 30 m to the right, a zone just ahead on it
+        let o = [DetourObstacle {
+            track: 0,
+            center: [20.0, -30.0, -100.0],
+            clear: 25.0,
+        }];
+        p.update_from(0.0, [0.0, -30.0, 0.0], &o);
+        let first = p.lattice_plan()[1];
+        assert!((first[1] + 30.0).abs() > 20.0, "{first:?}");
+        // the goal station is the goal, even with a zone reaching over it
+        let near = [DetourObstacle {
+            track: 0,
+            center: [110.0, 15.0, -100.0],
+            clear: 25.0,
+        }];
+        let mut q = planner(120.0);
+        for k in 0..30 {
+            let s = 4.0 * k as f64;
+            let cur = q.offset(s);
+            q.update_from(s, cur, &near);
+        }
+        let end = *q.lattice_plan().last().unwrap();
+        assert_eq!([end[0], end[1], end[2]], [120.0, 0.0, 0.0]);
+        assert_eq!(q.offset(120.0), [0.0; 3]);
     }
 }

@@ -68,6 +68,20 @@ impl Model {
     /// authority the model silently discards).
     #[inline]
     pub fn step_excess(&self, s: &mut VehicleState, uc: &[f64]) -> ([f64; 5], f64) {
+        let trig = crate::plant::kinematics::pose_trig(&s.eta);
+        self.step_excess_trig(s, uc, &trig)
+    }
+
+    /// As [`Model::step_excess`], with sin θ, cos θ, sin ψ, cos ψ of the
+    /// state's pose given ([`crate::plant::kinematics::pose_trig`]), so a
+    /// caller stepping many plans from one start computes them once.
+    #[inline]
+    pub fn step_excess_trig(
+        &self,
+        s: &mut VehicleState,
+        uc: &[f64],
+        trig: &[f64; 4],
+    ) -> ([f64; 5], f64) {
         let mut excess = 0.0;
         for d in 0..5 {
             let v = s.nu[d] + self.dt * uc[d];
@@ -78,7 +92,7 @@ impl Model {
             excess += e * e;
             s.nu[d] = c;
         }
-        let rate = eta_dot(&s.eta, &s.nu);
+        let rate = crate::plant::kinematics::eta_dot_trig(trig, &s.nu);
         for (e, r) in s.eta.iter_mut().zip(&rate) {
             *e += self.dt * r;
         }

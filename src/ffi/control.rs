@@ -129,8 +129,11 @@ pub struct AuvfAgentReport {
     pub cost: f64,
     /// Objective evaluations spent.
     pub evaluations: u64,
-    /// Compute time of the solve, s.
+    /// Compute time of the solve (wall time), s.
     pub elapsed_s: f64,
+    /// CPU time of the solving thread over the solve, s (its wall time where
+    /// the platform has no per-thread clock).
+    pub cpu_s: f64,
     /// Whether the plan respects every danger zone.
     pub feasible: bool,
     /// Whether the leader's broadcast was stale (the follower held station).
@@ -144,6 +147,7 @@ impl From<&StepReport> for AuvfAgentReport {
             cost: r.cost,
             evaluations: r.evaluations,
             elapsed_s: r.elapsed.as_secs_f64(),
+            cpu_s: r.cpu.as_secs_f64(),
             feasible: r.feasible,
             leader_stale: r.leader_stale,
         }
@@ -161,10 +165,14 @@ pub struct AuvfSummary {
     pub gs: f64,
     /// Velocity consistency.
     pub vc: f64,
-    /// Mean computation duty cycle T_CPU/T.
+    /// Mean computation duty cycle T_CPU/T (the solving thread's CPU time).
     pub tc_mean: f64,
-    /// Largest duty cycle.
+    /// Largest duty cycle (CPU time).
     pub tc_max: f64,
+    /// Mean duty cycle by wall time (includes preemption by other work).
+    pub tc_wall_mean: f64,
+    /// Largest duty cycle by wall time.
+    pub tc_wall_max: f64,
     /// Danger-zone entries (obstacles and vehicles).
     pub danger_entries: u64,
     /// Smallest distance between two vehicles, m.
@@ -956,10 +964,13 @@ pub unsafe extern "C" fn auvf_metrics_record_solves(
         }
         for i in 0..f.inner.len() {
             match (f.inner.failed(i), f.inner.report(i)) {
-                (false, Some(r)) => {
-                    m.inner
-                        .record_solve(i, r.elapsed.as_secs_f64(), r.window, r.feasible)
-                }
+                (false, Some(r)) => m.inner.record_solve(
+                    i,
+                    r.cpu.as_secs_f64(),
+                    r.elapsed.as_secs_f64(),
+                    r.window,
+                    r.feasible,
+                ),
                 _ => m.inner.record_failure(),
             }
         }
@@ -1014,6 +1025,8 @@ pub unsafe extern "C" fn auvf_metrics_summary(
             vc: s.vc,
             tc_mean: s.tc_mean,
             tc_max: s.tc_max,
+            tc_wall_mean: s.tc_wall_mean,
+            tc_wall_max: s.tc_wall_max,
             danger_entries: s.danger_entries,
             min_separation: s.min_separation,
             min_danger_margin: s.min_danger_margin,

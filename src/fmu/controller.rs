@@ -322,8 +322,13 @@ impl AuvFormationController {
         for i in 0..n {
             match (f.failed(i), f.report(i)) {
                 (false, Some(r)) => {
-                    self.metrics
-                        .record_solve(i, r.elapsed.as_secs_f64(), r.window, r.feasible);
+                    self.metrics.record_solve(
+                        i,
+                        r.cpu.as_secs_f64(),
+                        r.elapsed.as_secs_f64(),
+                        r.window,
+                        r.feasible,
+                    );
                 }
                 _ => self.metrics.record_failure(),
             }
@@ -561,10 +566,10 @@ impl Fmi2Model for AuvFormationController {
             .describe("VC: mean ‖ν_i − ν_leader‖² per vehicle and sample (SI)");
         t.real("metrics.tc_mean", "1", |m| m.summary().tc_mean)
             .output()
-            .describe("Mean duty cycle T_CPU/T over all solves");
+            .describe("Mean duty cycle T_CPU/T over all solves (the solving thread's CPU time)");
         t.real("metrics.tc_max", "1", |m| m.summary().tc_max)
             .output()
-            .describe("Largest duty cycle of any solve");
+            .describe("Largest duty cycle T_CPU/T of any solve");
         t.real("metrics.goal_error", "m", |m| m.summary().goal_error)
             .output()
             .describe("Leader's distance to the goal at the last sample");
@@ -606,6 +611,12 @@ impl Fmi2Model for AuvFormationController {
         t.boolean("delay_compensation", |m| m.compensate)
             .parameter_boolean(false, |m, v| m.compensate = v)
             .describe("The master passes this FMU's outputs to the plant one communication step late (Jacobi stepping: libcosim, ecos, SSP readers): sample the plant one step before each control instant k·T and plan from the state predicted at k·T, so the command reaches the plant on time (the metrics are still recorded at k·T). false: sample at k·T (Gauss–Seidel, controller stepped first)");
+        t.real("metrics.tc_wall_mean", "1", |m| m.summary().tc_wall_mean)
+            .output()
+            .describe("Mean duty cycle by wall time over all solves (includes the time other work held the core)");
+        t.real("metrics.tc_wall_max", "1", |m| m.summary().tc_wall_max)
+            .output()
+            .describe("Largest duty cycle by wall time of any solve");
     }
 
     fn instantiate(ctx: &InstanceContext) -> Result<Self, FmiError> {

@@ -37,8 +37,22 @@
 /// At |θ| = 90° the yaw equation is singular; the result is then non-finite
 /// (scenarios keep |θ| < 80°).
 pub fn eta_dot(eta: &[f64; 5], nu: &[f64; 5]) -> [f64; 5] {
+    eta_dot_trig(&pose_trig(eta), nu)
+}
+
+/// sin θ, cos θ, sin ψ, cos ψ of a pose, the only part of J(η) that depends
+/// on it (a caller stepping many candidates from one pose computes it once).
+#[inline]
+pub fn pose_trig(eta: &[f64; 5]) -> [f64; 4] {
     let (st, ct) = eta[3].sin_cos();
     let (sp, cp) = eta[4].sin_cos();
+    [st, ct, sp, cp]
+}
+
+/// [`eta_dot`] from the pose's [`pose_trig`] (the same bits).
+#[inline]
+pub fn eta_dot_trig(trig: &[f64; 4], nu: &[f64; 5]) -> [f64; 5] {
+    let [st, ct, sp, cp] = *trig;
     let [u, v, w, q, r] = *nu;
     [
         u * cp * ct - v * sp - w * cp * st,

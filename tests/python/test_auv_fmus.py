@@ -33,7 +33,8 @@ PLANT = FMU_DIR / "AuvFormationPlant.fmu"
 CONTROLLER = FMU_DIR / "AuvFormationController.fmu"
 COSIM_DURATION = float(os.environ.get("AUV_COSIM_DURATION", "60"))
 # Measured wall times differ between runs; every other key must be identical.
-TIMING_KEYS = {"tc_mean", "tc_max", "tc_mean_per_vehicle", "tc_max_per_vehicle"}
+TIMING_KEYS = {"tc_mean", "tc_max", "tc_mean_per_vehicle", "tc_max_per_vehicle",
+               "tc_wall_mean", "tc_wall_max"}
 
 
 def ensure_packaged():

@@ -1,6 +1,6 @@
 """The Dask campaign (examples/campaign_dask.py) on a LocalCluster of two
 worker processes gives the in-process campaign's rows, row for row, for the
-same seed: every column but tc_max (a wall-time measurement), and the same
+same seed: every column but tc_max (a timing measurement), and the same
 failure files byte for byte."""
 
 import csv
