@@ -2,7 +2,7 @@
 """The safety campaign of `auv-formation campaign` on a Dask `distributed`
 cluster: one task per scenario, each running `auv-formation campaign --only
 ID` (the same generator and the same in-process closed loop, so every row is
-the in-process campaign's row for the same seed; only tc_max, a wall-time
+the in-process campaign's row for the same seed; only tc_max, a compute-time
 measurement, differs). Writes DIR/campaign.csv with the same columns, in id
 order, DIR/failures/<id>.toml for every failing scenario (the same replayable
 files) and DIR/summary.json with the totals and the wall time.
