@@ -145,17 +145,22 @@ fn leader_yaw_range(out: &RunOutput) -> (f64, f64) {
         })
 }
 
+/// A run with seed 3 on one thread, every period recorded.
+fn fly_recording(s: &Scenario) -> RunOutput {
+    let opts = RunOptions {
+        record: true,
+        ..RunOptions::default()
+    };
+    fly(s, 3, &opts, 1)
+}
+
 #[test]
 fn leader_sweeps_its_heading_near_the_goal_and_still_arrives() {
     let mut s = short_open_water();
     s.goal.position = [60.0, 0.0, -100.0];
     s.simulation.duration = 120.0;
-    let opts = RunOptions {
-        record: true,
-        ..RunOptions::default()
-    };
     // the whole 60 m path lies within the default scan distance
-    let on = fly(&s, 3, &opts, 1);
+    let on = fly_recording(&s);
     let (lo, hi) = leader_yaw_range(&on);
     assert!(
         lo < -25.0 && hi > 25.0,
@@ -184,7 +189,7 @@ fn leader_sweeps_its_heading_near_the_goal_and_still_arrives() {
     let mut off = s.clone();
     off.controller.scan_distance = 0.0;
     off.controller.scan_departure_distance = 0.0;
-    let out = fly(&off, 3, &opts, 1);
+    let out = fly_recording(&off);
     let (lo, hi) = leader_yaw_range(&out);
     assert!(
         lo > -5.0 && hi < 5.0,
@@ -199,11 +204,7 @@ fn leader_sweeps_its_heading_over_the_first_stretch() {
     let mut s = short_open_water();
     s.goal.position = [400.0, 0.0, -100.0];
     s.simulation.duration = 100.0;
-    let opts = RunOptions {
-        record: true,
-        ..RunOptions::default()
-    };
-    let on = fly(&s, 3, &opts, 1);
+    let on = fly_recording(&s);
     let (lo, hi) = leader_yaw_range(&on);
     assert!(
         lo < -25.0 && hi > 25.0,
@@ -212,7 +213,7 @@ fn leader_sweeps_its_heading_over_the_first_stretch() {
     assert_eq!(on.summary.danger_entries, 0, "{:?}", on.summary);
     let mut off = s.clone();
     off.controller.scan_departure_distance = 0.0;
-    let out = fly(&off, 3, &opts, 1);
+    let out = fly_recording(&off);
     let (lo, hi) = leader_yaw_range(&out);
     assert!(
         lo > -5.0 && hi < 5.0,

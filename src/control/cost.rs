@@ -377,10 +377,15 @@ impl Problem {
 
     /// The weighted total cost of plan `u`.
     pub fn cost(&self, u: &[f64]) -> f64 {
+        self.cost_from(u, &crate::plant::kinematics::pose_trig(&self.start.eta))
+    }
+
+    /// [`Problem::cost`] with the start pose's sines and cosines given.
+    fn cost_from(&self, u: &[f64], trig0: &[f64; 4]) -> f64 {
         if u.iter().any(|v| !v.is_finite()) {
             return f64::INFINITY;
         }
-        self.terms(u).total(&self.weights)
+        self.terms_from(u, trig0).total(&self.weights)
     }
 }
 
@@ -388,10 +393,7 @@ impl crate::optim::Objective for Problem {
     /// [`Problem::cost`], with the start pose's trigonometry cached across
     /// the calls of a solve (the same bits).
     fn eval(&mut self, x: &[f64]) -> f64 {
-        if x.iter().any(|v| !v.is_finite()) {
-            return f64::INFINITY;
-        }
         let trig0 = self.start_trig();
-        self.terms_from(x, &trig0).total(&self.weights)
+        self.cost_from(x, &trig0)
     }
 }
