@@ -135,8 +135,14 @@ pub struct ControlConfig {
     /// Peak yaw rate of the sweep, degrees per second (the yaw-rate limit of
     /// Table 5 is 20).
     pub scan_rate_deg: f64,
-    /// Fastest change of the leader's reference displacement, m/s.
+    /// Fastest change of the leader's reference displacement across the
+    /// line (horizontally), m/s.
     pub detour_rate: f64,
+    /// Fastest change of the displacement in depth, m/s. The forward sonar
+    /// does not pitch with the hull: a climb or dive steeper than its
+    /// vertical half-aperture (30°, a slope of 0.58 at the nominal 1 m/s)
+    /// moves the formation into water no vehicle has looked at.
+    pub detour_vertical_rate: f64,
     /// Static safety margin added to every obstacle danger zone, m.
     pub obstacle_margin: f64,
     /// Static safety margin added to the vehicle danger zone, m.
@@ -226,7 +232,8 @@ impl Default for ControlConfig {
             scan_amplitude_deg: 45.0,
             scan_hold_amplitude_deg: 180.0,
             scan_rate_deg: 6.0,
-            detour_rate: 0.6,
+            detour_rate: 1.2,
+            detour_vertical_rate: 0.5,
             obstacle_margin: 3.0,
             vehicle_margin: 1.0,
             braking_decel: 0.2,
@@ -308,6 +315,8 @@ impl ControlConfig {
         self.detour_vertical_cost
             .positive("controller.detour_vertical_cost")?;
         self.detour_rate.positive("controller.detour_rate")?;
+        self.detour_vertical_rate
+            .positive("controller.detour_vertical_rate")?;
         self.obstacle_margin
             .non_negative("controller.obstacle_margin")?;
         self.vehicle_margin

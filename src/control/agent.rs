@@ -739,17 +739,20 @@ impl Agent {
                 self.detour
                     .update_from(s_now, self.displacement, &self.detour_obstacles);
                 // the displacement moves towards the detour at most at
-                // `detour_rate`, so a changed detour never jerks the leader
-                let rate = cfg.detour_rate * dt;
-                let step_towards = |from: [f64; 3], to: [f64; 3], max: f64| {
+                // `detour_rate` horizontally and `detour_vertical_rate` in
+                // depth, so a changed detour never jerks the leader and
+                // never climbs or dives out of the sonar's sight
+                let rate = [cfg.detour_rate * dt, cfg.detour_vertical_rate * dt];
+                let step_towards = |from: [f64; 3], to: [f64; 3], steps: f64| {
                     let mut r = from;
                     for d in 0..3 {
+                        let max = steps * rate[usize::from(d == 2)];
                         r[d] += (to[d] - from[d]).clamp(-max, max);
                     }
                     r
                 };
                 let target = self.detour.offset(self.s_ref);
-                self.displacement = step_towards(self.displacement, target, rate);
+                self.displacement = step_towards(self.displacement, target, 1.0);
                 let v_nom = if self.s_ref < self.path_len {
                     cfg.nominal_speed
                 } else {
@@ -777,11 +780,8 @@ impl Agent {
                 let mut prev = self.displacement;
                 for j in 0..p {
                     let s = self.s_ref + cfg.nominal_speed * dt * (j + 1) as f64;
-                    let disp = step_towards(
-                        self.displacement,
-                        self.detour.offset(s),
-                        rate * (j + 1) as f64,
-                    );
+                    let disp =
+                        step_towards(self.displacement, self.detour.offset(s), (j + 1) as f64);
                     let base = path_point(s);
                     prob.ref_pos[j] = [base[0] + disp[0], base[1] + disp[1], base[2] + disp[2]];
                     let v = if s < self.path_len { v_nom } else { 0.0 };

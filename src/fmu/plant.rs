@@ -296,8 +296,10 @@ impl Fmi2Model for AuvFormationPlant {
             .output()
             .describe("The leader is within the goal tolerance");
         t.boolean("mission.complete", |m| {
+            // a master counting integer nanoseconds passes steps a few ulps
+            // short of h: the hold is compared with a relative tolerance
             m.scenario.simulation.stop_at_goal
-                && m.settled as f64 * m.last_h >= GOAL_HOLD
+                && m.settled as f64 * m.last_h >= GOAL_HOLD * (1.0 - 1e-9)
         })
         .output()
         .describe("The leader has been at the goal for 10 s at the ends of consecutive steps (only if the scenario stops at the goal): the run may end");

@@ -53,20 +53,22 @@ GOAL_TOLERANCE = 2.0
 SPREAD_SEEDS = (2, 3, 4, 5, 6)
 # A master's metric may lie this many standard deviations of the spread from
 # the reference run (the difference of two draws has sqrt(2) sd, so 5 sd is
-# 3.5 of those). The lattice detour planner pins some metrics down across
-# controller seeds (obstacle 1's margin: sd 0.034 m, its grid fixes the way
-# round) while a change of stepping can still move the plan one grid step, so
-# each sd has a floor (SD_FLOOR). Measured on the paper scenario with the
-# floors, at step T: at most 4.4 sd (obstacle 2's margin; gs 3.5 sd, F4's
-# path 2.9 sd); at T/10 within 5 sd (obstacle 1's margin 1.5 sd). Without the
-# floors these were 4.6 sd (gs), 5.2 sd (F4's path, sd 3.8 m) and 21 sd
-# (obstacle 1, sd 0.034 m); K was 4 before the lattice planner. Without
-# compensation the run is far outside (docs/integration.md).
+# 3.5 of those). The lattice detour planner pins most metrics down across
+# controller seeds (gs: sd 0.055 over seeds 1-6, 2 % of the value; obstacle
+# 1's margin: sd 0.034 m, its grid fixes the way round) while a change of
+# stepping moves the run more: the compensated Jacobi run plans from the
+# state the prediction model gives one communication step ahead, not from a
+# measurement, which at h = T raises gs by 29 %, the count of solves
+# infeasible w.r.t. the inflated constraint by 22 % (at T/10: 7 % and 18 %)
+# and moves a plan by a grid step. So each sd has a floor (SD_FLOOR, in
+# metres; SD_FLOOR_REL, a fraction of the reference value). Measured on the
+# paper scenario with these floors: at most 4.6 sd at h = T (vc 4.6, lower
+# than the reference; infeasible solves 4.4, F1's path 3.7, gs 3.6) and 3.6
+# sd at T/10 (infeasible solves); the uncompensated run is 44 sd out on gs
+# (docs/integration.md).
 SPREAD_K = 5.0
-# The floor of each key's sd: metres for margins and separations, a fraction
-# of the reference value for the others.
 SD_FLOOR = {"min_danger_margin": 0.5, "min_obstacle_margin": 0.5, "min_separation": 0.5}
-SD_FLOOR_REL = {"gs": 0.05, "path_length": 0.02}
+SD_FLOOR_REL = {"gs": 0.08, "path_length": 0.03, "infeasible_solves": 0.05}
 SPREAD_KEYS = ("iae", "gs", "vc", "path_length", "mean_window", "min_separation", "min_danger_margin",
                "min_obstacle_margin", "time_to_goal", "infeasible_solves")
 EQUAL_KEYS = ("danger_entries", "goal_reached", "failed_solves")
