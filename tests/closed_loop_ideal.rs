@@ -1,7 +1,8 @@
 //! Closed loop against the ideal world (the prediction model itself): the
 //! formation converges, an obstacle on the path is avoided, stale broadcasts
 //! are handled safely, runs are deterministic and threads do not change
-//! results.
+//! results, the leader sweeps its heading, and its reference changes depth
+//! no faster than `detour_vertical_rate`.
 
 use auv_formation::config::{ObstacleConfig, Scenario};
 use auv_formation::control::closed_loop::{
@@ -219,4 +220,42 @@ fn leader_sweeps_its_heading_over_the_first_stretch() {
         lo > -5.0 && hi < 5.0,
         "without it the leader looks along the line, yaw {lo:.1}..{hi:.1}°"
     );
+}
+
+#[test]
+fn the_leaders_reference_changes_depth_no_faster_than_the_vertical_rate() {
+    // a small obstacle on the line, and the way over it made cheap: the
+    // leader's reference climbs, at most at `detour_vertical_rate`, while
+    // across the line it may move at `detour_rate`
+    let mut s = light(Scenario::paper());
+    s.zones.obstacle_danger = 5.0;
+    s.obstacles = vec![ObstacleConfig::fixed("O", [70.0, 0.0, -100.0], 2.0)];
+    s.goal.position = [130.0, 0.0, -100.0];
+    s.controller.detour_vertical_cost = 0.2;
+    s.controller.detour_lateral_cost = 5.0;
+    s.simulation.duration = 250.0;
+    let out = fly_recording(&s);
+    assert_eq!(out.summary.danger_entries, 0, "{:?}", out.summary);
+    let dt = s.simulation.control_period;
+    let c = &s.controller;
+    let mut climb: f64 = 0.0;
+    for w in out.records.windows(2) {
+        let (a, b) = (w[0].vehicles[0].desired, w[1].vehicles[0].desired);
+        // the line runs along x at constant depth and y = 0
+        let dz = (b[2] - a[2]).abs();
+        let dy = (b[1] - a[1]).abs();
+        assert!(
+            dz <= c.detour_vertical_rate * dt + 1e-9,
+            "depth step {dz} at {}",
+            w[1].t
+        );
+        assert!(
+            dy <= c.detour_rate * dt + 1e-9,
+            "lateral step {dy} at {}",
+            w[1].t
+        );
+        climb = climb.max((b[2] + 100.0).abs());
+    }
+    // the way round was taken over the obstacle (not vacuous)
+    assert!(climb > 8.0, "largest depth displacement {climb} m");
 }

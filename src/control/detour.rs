@@ -22,7 +22,8 @@
 //! one station to the next the offset moves by at most three grid steps
 //! laterally and two vertically (slopes 1.5 and 1), except from the
 //! reference's current displacement to the first station, which may move
-//! any distance (the displacement rate `detour_rate` limits how fast the
+//! any distance (the displacement rates `detour_rate` and
+//! `detour_vertical_rate` limit how fast the
 //! reference makes it, so a late-seen zone can still be cleared). Dynamic
 //! programming finds the profile of least cost: per metre of change and,
 //! weakly, per metre of displacement held (both weighted by
