@@ -36,6 +36,12 @@ use std::path::PathBuf;
 /// `mission.complete` (as `auv-formation simulate`).
 pub const GOAL_HOLD: f64 = 10.0;
 
+/// Relative tolerance of step lengths: masters on integer time (libcosim)
+/// pass h as a difference of nanosecond time points, which varies in the
+/// last bits, so steps this close count as the same step, and a hold of
+/// such steps this close to `GOAL_HOLD` as complete.
+const STEP_REL_TOL: f64 = 1e-9;
+
 /// The plant FMU model (its whole state is one serde value).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct AuvFormationPlant {
@@ -296,10 +302,9 @@ impl Fmi2Model for AuvFormationPlant {
             .output()
             .describe("The leader is within the goal tolerance");
         t.boolean("mission.complete", |m| {
-            // a master counting integer nanoseconds passes steps a few ulps
-            // short of h: the hold is compared with a relative tolerance
+            // steps a few ulps short of h add up short of the hold
             m.scenario.simulation.stop_at_goal
-                && m.settled as f64 * m.last_h >= GOAL_HOLD * (1.0 - 1e-9)
+                && m.settled as f64 * m.last_h >= GOAL_HOLD * (1.0 - STEP_REL_TOL)
         })
         .output()
         .describe("The leader has been at the goal for 10 s at the ends of consecutive steps (only if the scenario stops at the goal): the run may end");
@@ -385,9 +390,7 @@ impl Fmi2Model for AuvFormationPlant {
         }
         self.refresh_sonar();
         if self.at_goal() {
-            // Masters on integer time (libcosim) pass h as a difference of
-            // time points, which varies in the last bits: same step within 1e-9.
-            if (self.last_h - h).abs() > 1e-9 * h {
+            if (self.last_h - h).abs() > STEP_REL_TOL * h {
                 self.settled = 0;
             }
             self.settled += 1;
