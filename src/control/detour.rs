@@ -402,10 +402,14 @@ impl DetourPlanner {
             let r2 = r * r - ds * ds;
             let rs = r2.sqrt();
             // grid points whose cross-section can reach the zone
-            let i_lo = (((ao - rs - fl) / LAT_STEP).floor() as i32 + LAT_N).max(0);
-            let i_hi = (((ao + rs + fr) / LAT_STEP).ceil() as i32 + LAT_N).min(2 * LAT_N);
-            let j_lo = (((bo - rs - fu) / VERT_STEP).floor() as i32 + VERT_N).max(0);
-            let j_hi = (((bo + rs + fd) / VERT_STEP).ceil() as i32 + VERT_N).min(2 * VERT_N);
+            // (a grid step count, clamped just beyond the grid before the
+            // cast, so a far or huge zone cannot overflow the index)
+            let steps = |v: f64, n: i32| v.clamp(-f64::from(n) - 1.0, f64::from(n) + 1.0) as i32;
+            let i_lo = (steps(((ao - rs - fl) / LAT_STEP).floor(), LAT_N) + LAT_N).max(0);
+            let i_hi = (steps(((ao + rs + fr) / LAT_STEP).ceil(), LAT_N) + LAT_N).min(2 * LAT_N);
+            let j_lo = (steps(((bo - rs - fu) / VERT_STEP).floor(), VERT_N) + VERT_N).max(0);
+            let j_hi =
+                (steps(((bo + rs + fd) / VERT_STEP).ceil(), VERT_N) + VERT_N).min(2 * VERT_N);
             for i in i_lo..=i_hi {
                 let a = (i - LAT_N) as f64 * LAT_STEP;
                 let da = (a - fr - ao).max(ao - (a + fl)).max(0.0);
@@ -669,6 +673,23 @@ mod tests {
 #[cfg(test)]
 mod lattice_tests {
     use super::*;
+
+    #[test]
+    fn a_huge_zone_beside_the_line_neither_overflows_nor_blocks() {
+        // finite but huge coordinates (a C caller may pass any finite value)
+        let mut p = planner(100.0);
+        for center in [[50.0, 1e300, -100.0], [50.0, -1e12, 1e12], [50.0, 0.0, 1e300]] {
+            let o = DetourObstacle {
+                track: 1,
+                center,
+                clear: 10.0,
+            };
+            p.update_from(0.0, [0.0; 3], &[o]);
+            for s in [0.0, 50.0, 100.0] {
+                assert_eq!(p.offset(s), [0.0; 3], "{center:?} at {s}");
+            }
+        }
+    }
 
     fn planner(length: f64) -> DetourPlanner {
         let mut p = DetourPlanner::with_costs(
