@@ -678,7 +678,11 @@ mod lattice_tests {
     fn a_huge_zone_beside_the_line_neither_overflows_nor_blocks() {
         // finite but huge coordinates (a C caller may pass any finite value)
         let mut p = planner(100.0);
-        for center in [[50.0, 1e300, -100.0], [50.0, -1e12, 1e12], [50.0, 0.0, 1e300]] {
+        for center in [
+            [50.0, 1e300, -100.0],
+            [50.0, -1e12, 1e12],
+            [50.0, 0.0, 1e300],
+        ] {
             let o = DetourObstacle {
                 track: 1,
                 center,
