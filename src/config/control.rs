@@ -188,6 +188,15 @@ pub struct ControlConfig {
     pub track_gate: f64,
     /// α-β tracker gains (position, velocity).
     pub track_gains: [f64; 2],
+    /// A track's velocity is the least-squares slope of its own contacts
+    /// over this last stretch of time, s (kept as up to eight points spaced
+    /// evenly over it; after a longer gap, the newest point before it is
+    /// used too, up to three times this old); 0 = the α-β velocity only.
+    pub track_velocity_window: f64,
+    /// ... when those contacts span at least this, s (before, the α-β
+    /// velocity). The simulated sonar reports exact centres, so two
+    /// consecutive scans suffice; a noisy sonar wants a longer span.
+    pub track_velocity_min_span: f64,
     /// A broadcast older than this is stale, s: its sender is avoided with a
     /// grown margin, and a follower whose leader is stale holds station.
     pub broadcast_max_age: f64,
@@ -251,6 +260,8 @@ impl Default for ControlConfig {
             track_max_speed: 1.0,
             track_gate: 5.0,
             track_gains: [0.5, 0.1],
+            track_velocity_window: 20.0,
+            track_velocity_min_span: 0.4,
             broadcast_max_age: 5.0,
             stale_inflation_rate: 2.5,
             threads: 1,
@@ -364,6 +375,10 @@ impl ControlConfig {
         self.track_drop_distance
             .non_negative("controller.track_drop_distance")?;
         self.track_gate.positive("controller.track_gate")?;
+        self.track_velocity_window
+            .non_negative("controller.track_velocity_window")?;
+        self.track_velocity_min_span
+            .non_negative("controller.track_velocity_min_span")?;
         for (i, v) in self.track_gains.iter().enumerate() {
             v.non_negative(&format!("controller.track_gains[{i}]"))?;
             if *v > 1.0 {

@@ -1,7 +1,9 @@
 //! Obstacle tracks of one vehicle (SPEC §3): each vehicle knows only what its
 //! own sonar saw. Contacts carry no identity; they are associated with the
 //! nearest predicted track inside a gate, and each track's velocity is
-//! estimated by an α-β filter (constant-velocity model). Tracks out of view
+//! estimated by the least-squares slope of its recent contacts (an α-β
+//! filter, constant-velocity model, until they span enough time). Tracks out
+//! of view
 //! are predicted forward, their danger zone grows with the time since they
 //! were last seen (the obstacle may have manoeuvred), and they are dropped
 //! after a timeout.
@@ -39,7 +41,20 @@ pub struct Track {
     pub uncertainty: f64,
     /// Time of `uncertainty`, s.
     pub uncertainty_time: f64,
+    /// Contacts kept for the velocity fit: (t, x, y, z), oldest first.
+    history: [[f64; 4]; HISTORY],
+    /// Number of valid entries of `history`.
+    history_len: usize,
 }
+
+/// Contacts a track keeps for its velocity fit.
+const HISTORY: usize = 8;
+
+/// A contact this long after the track's last one re-acquires it: its
+/// position is taken as measured (the prediction across the gap, or where
+/// negative information moved the track, is not blended in) and no α-β
+/// velocity is formed from the jump, s.
+const REACQUIRE_GAP: f64 = 2.0;
 
 impl Track {
     /// The uncertainty radius at time `t`: it grows at `rate` m/s (the
@@ -47,6 +62,54 @@ impl Track {
     /// `max`.
     pub fn uncertainty_at(&self, t: f64, rate: f64, max: f64) -> f64 {
         (self.uncertainty + rate * (t - self.uncertainty_time).max(0.0)).min(max)
+    }
+
+    /// Keep the contact at `p`, time `t`, for the velocity fit. The newest
+    /// kept contact is provisional: the new one replaces it while it lies
+    /// less than `window / (HISTORY − 1)` after the one before, otherwise
+    /// it stays and the new one is added (the oldest dropped when full).
+    fn remember(&mut self, t: f64, p: [f64; 3], window: f64) {
+        let spacing = window / (HISTORY - 1) as f64;
+        let n = self.history_len;
+        let entry = [t, p[0], p[1], p[2]];
+        if n >= 2 && self.history[n - 1][0] - self.history[n - 2][0] < spacing {
+            self.history[n - 1] = entry;
+        } else if n < HISTORY {
+            self.history[n] = entry;
+            self.history_len = n + 1;
+        } else {
+            self.history.copy_within(1.., 0);
+            self.history[HISTORY - 1] = entry;
+        }
+    }
+
+    /// The least-squares velocity of the kept contacts at most `window` old
+    /// at `t` (and, if that leaves one, the newest older one up to three
+    /// windows old), when they span at least `min_span`.
+    fn fitted_velocity(&self, t: f64, window: f64, min_span: f64) -> Option<[f64; 3]> {
+        let pts = &self.history[..self.history_len];
+        let mut first = pts.iter().position(|h| t - h[0] <= window)?;
+        if pts.len() - first < 2 && first > 0 && t - pts[first - 1][0] <= 3.0 * window {
+            first -= 1;
+        }
+        let pts = &pts[first..];
+        let span = pts.last()?[0] - pts[0][0];
+        if pts.len() < 2 || span < min_span.max(1e-9) {
+            return None;
+        }
+        let n = pts.len() as f64;
+        let tm = pts.iter().map(|h| h[0]).sum::<f64>() / n;
+        let stt: f64 = pts.iter().map(|h| (h[0] - tm) * (h[0] - tm)).sum();
+        let mut v = [0.0; 3];
+        for (d, vd) in v.iter_mut().enumerate() {
+            let xm = pts.iter().map(|h| h[d + 1]).sum::<f64>() / n;
+            *vd = pts
+                .iter()
+                .map(|h| (h[0] - tm) * (h[d + 1] - xm))
+                .sum::<f64>()
+                / stt;
+        }
+        Some(v)
     }
 
     /// Predicted centre at time `t`.
@@ -72,6 +135,8 @@ pub struct Tracker {
     drop_distance: f64,
     rate: f64,
     max_uncertainty: f64,
+    velocity_window: f64,
+    velocity_min_span: f64,
     used: Vec<bool>,
 }
 
@@ -103,6 +168,8 @@ impl Tracker {
             drop_distance: cfg.track_drop_distance,
             rate: cfg.track_inflation_rate,
             max_uncertainty: cfg.track_inflation_max,
+            velocity_window: cfg.track_velocity_window,
+            velocity_min_span: cfg.track_velocity_min_span,
             used: Vec::with_capacity(16),
         }
     }
@@ -165,21 +232,34 @@ impl Tracker {
             match best {
                 Some((k, _)) => {
                     self.used[k] = true;
+                    let (window, min_span) = (self.velocity_window, self.velocity_min_span);
+                    let max_speed = self.max_speed;
                     let tr = &mut self.tracks[k];
                     let dt = t - tr.time;
+                    let reacquired = t - tr.last_seen > REACQUIRE_GAP;
                     let p = tr.predict(t);
                     let mut v = tr.velocity;
                     for d in 0..3 {
                         let res = c.position[d] - p[d];
-                        tr.position[d] = p[d] + ga * res;
-                        if dt > 1e-9 {
-                            v[d] += gb * res / dt;
+                        if reacquired {
+                            tr.position[d] = c.position[d];
+                        } else {
+                            tr.position[d] = p[d] + ga * res;
+                            if dt > 1e-9 {
+                                v[d] += gb * res / dt;
+                            }
+                        }
+                    }
+                    if window > 0.0 {
+                        tr.remember(t, c.position, window);
+                        if let Some(fit) = tr.fitted_velocity(t, window, min_span) {
+                            v = fit;
                         }
                     }
                     let s = norm(v);
-                    if s > self.max_speed {
+                    if s > max_speed {
                         for x in &mut v {
-                            *x *= self.max_speed / s;
+                            *x *= max_speed / s;
                         }
                     }
                     tr.velocity = v;
@@ -202,6 +282,8 @@ impl Tracker {
                         hits: 1,
                         uncertainty: 0.0,
                         uncertainty_time: t,
+                        history: [[t, c.position[0], c.position[1], c.position[2]]; HISTORY],
+                        history_len: 1,
                     });
                     self.next_id += 1;
                     self.used.push(true);
@@ -325,6 +407,49 @@ mod tests {
         assert!((t0.velocity[1] - 0.1).abs() < 0.01);
         let t1 = &tr.tracks()[1];
         assert!((t1.velocity[1] + 0.1).abs() < 0.01);
+    }
+
+    fn moving(t: f64) -> Observation {
+        Observation {
+            position: [100.0 + 0.2 * t, 20.0 - 0.1 * t, -100.0 + 0.01 * t],
+            radius: 10.0,
+        }
+    }
+
+    #[test]
+    fn velocity_is_the_slope_of_the_recent_contacts() {
+        let cfg = ControlConfig::default();
+        let mut fit = Tracker::new(&cfg);
+        // 8 s of contacts every 0.5 s
+        for k in 0..=16 {
+            let t = k as f64 * 0.5;
+            fit.update(t, [0.0; 3], &[moving(t)]);
+        }
+        let v = fit.tracks()[0].velocity;
+        for (d, want) in [0.2, -0.1, 0.01].into_iter().enumerate() {
+            assert!((v[d] - want).abs() < 1e-9, "{v:?}");
+        }
+    }
+
+    #[test]
+    fn a_reacquired_track_takes_the_contact_and_the_velocity_across_the_gap() {
+        let cfg = ControlConfig::default();
+        let mut tr = Tracker::new(&cfg);
+        for k in 0..=8 {
+            let t = k as f64 * 0.5;
+            tr.update(t, [0.0; 3], &[moving(t)]);
+        }
+        // 4 s of contacts, then out of view for 30 s
+        for k in 9..68 {
+            tr.update(k as f64 * 0.5, [0.0; 3], &[]);
+        }
+        tr.update(34.0, [0.0; 3], &[moving(34.0)]);
+        let k = tr.tracks()[0];
+        assert_eq!(k.position, moving(34.0).position);
+        for (d, want) in [0.2, -0.1, 0.01].into_iter().enumerate() {
+            assert!((k.velocity[d] - want).abs() < 1e-9, "{:?}", k.velocity);
+        }
+        assert_eq!(k.uncertainty_at(34.0, 1.0, 100.0), 0.0);
     }
 
     #[test]
