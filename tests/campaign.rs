@@ -113,7 +113,12 @@ fn generator_is_deterministic() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, .. ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 300,
+        // pinned: the same cases on every run (see docs/reliability.md)
+        rng_seed: proptest::test_runner::RngSeed::Fixed(3235),
+        ..ProptestConfig::default()
+    })]
     #[test]
     fn generated_scenarios_are_feasible(seed in 0u64..(1 << 31)) {
         let s = Distributions::default().generate(seed).unwrap();

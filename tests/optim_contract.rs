@@ -33,7 +33,12 @@ fn sphere(x: &[f64]) -> f64 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, .. ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 24,
+        // pinned: the same cases on every run (see docs/reliability.md)
+        rng_seed: proptest::test_runner::RngSeed::Fixed(2577),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn every_evaluated_point_lies_in_the_box(

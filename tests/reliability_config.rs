@@ -10,7 +10,12 @@ use proptest::prelude::*;
 use reliability_support::toml_mutate;
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 400,
+        // pinned: the same cases on every run (see docs/reliability.md)
+        rng_seed: proptest::test_runner::RngSeed::Fixed(3087),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn mutated_paper_toml_never_panics(data in proptest::collection::vec(any::<u8>(), 0..96)) {

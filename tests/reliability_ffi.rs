@@ -10,7 +10,12 @@ mod reliability_support;
 use proptest::prelude::*;
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 48,
+        // pinned: the same cases on every run (see docs/reliability.md)
+        rng_seed: proptest::test_runner::RngSeed::Fixed(4081),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn random_c_abi_call_sequences_return_statuses(data in proptest::collection::vec(any::<u8>(), 0..600)) {

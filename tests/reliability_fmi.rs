@@ -10,7 +10,12 @@ mod reliability_support;
 use proptest::prelude::*;
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig {
+        cases: 40,
+        // pinned: the same cases on every run (see docs/reliability.md)
+        rng_seed: proptest::test_runner::RngSeed::Fixed(3889),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn random_fmi_call_sequences_follow_the_state_table(data in proptest::collection::vec(any::<u8>(), 0..400)) {
