@@ -1,7 +1,8 @@
 //! Closed loop against the ideal world (the prediction model itself): the
 //! formation converges, an obstacle on the path is avoided, stale broadcasts
 //! are handled safely, runs are deterministic and threads do not change
-//! results, the leader sweeps its heading, and its reference changes depth
+//! results, the leader sweeps its heading (near the goal, at departure,
+//! while a track is lost beyond its cap), and its reference changes depth
 //! no faster than `detour_vertical_rate`.
 
 use auv_formation::config::{ObstacleConfig, Scenario};
@@ -220,6 +221,77 @@ fn leader_sweeps_its_heading_over_the_first_stretch() {
         lo > -5.0 && hi < 5.0,
         "without it the leader looks along the line, yaw {lo:.1}..{hi:.1}°"
     );
+}
+
+/// The leader's yaw range (degrees) over the records with `from <= t < to`.
+fn leader_yaw_range_between(out: &RunOutput, from: f64, to: f64) -> (f64, f64) {
+    out.records
+        .iter()
+        .filter(|r| r.t >= from && r.t < to)
+        .map(|r| r.vehicles[0].eta[4].to_degrees())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+            (lo.min(y), hi.max(y))
+        })
+}
+
+#[test]
+fn leader_sweeps_its_heading_while_a_track_is_lost_beyond_the_cap() {
+    // one vehicle on a long line; a small obstacle 40 m beside it, in the
+    // ±15° cone of a 300 m sonar until the leader is about 140 m short of it
+    // (near 110 s), then out of view: its uncertainty passes the 15 m cap
+    // 50 s later — still clear of the line, so no detour — and the leader
+    // sweeps until it sees the obstacle again, unless `scan_lost_distance`
+    // is 0
+    let mut s = short_open_water();
+    s.vehicles.truncate(1);
+    s.zones.obstacle_danger = 5.0;
+    s.sonar.range = 300.0;
+    s.obstacles = vec![ObstacleConfig::fixed("O", [250.0, 40.0, -100.0], 2.0)];
+    s.goal.position = [500.0, 0.0, -100.0];
+    s.simulation.duration = 210.0;
+    s.controller.scan_departure_distance = 0.0;
+    s.controller.scan_distance = 0.0;
+    let fly_seen = |s: &Scenario| {
+        let mut f = build_formation(s, 3).unwrap();
+        let mut w = IdealWorld::new(s, [0.0; 3]);
+        let opts = RunOptions {
+            record: true,
+            ..RunOptions::default()
+        };
+        let out = run(s, &mut w, &mut f, &opts, &mut |_, _| {}).unwrap();
+        let seen = f.agents()[0].tracks().iter().map(|tr| tr.last_seen);
+        (out, seen.fold(f64::NEG_INFINITY, f64::max))
+    };
+    let (on, seen) = fly_seen(&s);
+    assert_eq!(on.summary.danger_entries, 0, "{:?}", on.summary);
+    let (lo, hi) = leader_yaw_range_between(&on, 0.0, 150.0);
+    assert!(
+        lo > -1.0 && hi < 1.0,
+        "before the cap the leader looks along the line, yaw {lo:.1}..{hi:.1}°"
+    );
+    let (lo, hi) = leader_yaw_range_between(&on, 150.0, 210.0);
+    assert!(
+        hi - lo > 2.0,
+        "a sweep expected once the track is lost, yaw spanned {lo:.1}..{hi:.1}°"
+    );
+    assert!(
+        seen > 150.0,
+        "the sweep re-acquires the obstacle (last seen {seen} s)"
+    );
+    let (lo, hi) = leader_yaw_range_between(&on, 200.0, 210.0);
+    assert!(
+        lo > -1.0 && hi < 1.0,
+        "once it is seen again the sweep ends, yaw {lo:.1}..{hi:.1}°"
+    );
+    let mut off = s.clone();
+    off.controller.scan_lost_distance = 0.0;
+    let (out, seen) = fly_seen(&off);
+    let (lo, hi) = leader_yaw_range(&out);
+    assert!(
+        lo > -1.0 && hi < 1.0,
+        "without it the leader looks along the line, yaw {lo:.1}..{hi:.1}°"
+    );
+    assert!(seen < 150.0, "and never sees the obstacle again ({seen} s)");
 }
 
 #[test]

@@ -127,6 +127,13 @@ pub struct ControlConfig {
     /// beside the start would otherwise never enter a forward cone; m,
     /// 0 = off.
     pub scan_departure_distance: f64,
+    /// The leader also sweeps (half-width `scan_amplitude_deg`) while one of
+    /// its tracks is lost beyond the cap — its uncertainty, grown without
+    /// `track_inflation_max`, exceeds that cap — and that uncapped zone
+    /// reaches within this distance of it, m; 0 = off. The capped zone the
+    /// constraint uses no longer bounds where such an obstacle is, so the
+    /// formation looks round instead.
+    pub scan_lost_distance: f64,
     /// Half-width of the sweep while moving, degrees.
     pub scan_amplitude_deg: f64,
     /// Half-width of the sweep while holding at the goal, degrees (180 =
@@ -238,6 +245,7 @@ impl Default for ControlConfig {
             heading_along_motion: true,
             scan_distance: 100.0,
             scan_departure_distance: 80.0,
+            scan_lost_distance: 80.0,
             scan_amplitude_deg: 45.0,
             scan_hold_amplitude_deg: 180.0,
             scan_rate_deg: 6.0,
@@ -352,6 +360,8 @@ impl ControlConfig {
             .non_negative("controller.scan_distance")?;
         self.scan_departure_distance
             .non_negative("controller.scan_departure_distance")?;
+        self.scan_lost_distance
+            .non_negative("controller.scan_lost_distance")?;
         for (v, f) in [
             (self.scan_amplitude_deg, "controller.scan_amplitude_deg"),
             (

@@ -759,9 +759,17 @@ impl Agent {
                     0.0
                 };
                 // near the goal, sweep the heading (see `scan_distance`)
+                let lost_near = cfg.scan_lost_distance > 0.0
+                    && self.tracker.tracks().iter().any(|tr| {
+                        let u = self.tracker.uncapped_uncertainty(tr, t);
+                        u > self.tracker.max_uncertainty()
+                            && dist(tr.predict(t), pos) - tr.radius - self.zones.obstacle_danger - u
+                                < cfg.scan_lost_distance
+                    });
                 let scan_on = cfg.heading_along_motion
                     && ((cfg.scan_distance > 0.0 && path_len - s_now < cfg.scan_distance)
-                        || s_now < cfg.scan_departure_distance);
+                        || s_now < cfg.scan_departure_distance
+                        || lost_near);
                 let scan_target = match (scan_on, self.s_ref >= path_len) {
                     (false, _) => 0.0,
                     (true, false) => cfg.scan_amplitude_deg.to_radians(),

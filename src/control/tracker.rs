@@ -185,6 +185,18 @@ impl Tracker {
         track.uncertainty_at(t, self.rate, self.max_uncertainty)
     }
 
+    /// The uncertainty radius of `track` at time `t` without the cap: how
+    /// far the obstacle may have moved off its prediction at
+    /// `track_inflation_rate`.
+    pub fn uncapped_uncertainty(&self, track: &Track, t: f64) -> f64 {
+        track.uncertainty_at(t, self.rate, f64::INFINITY)
+    }
+
+    /// The cap on the uncertainty radius (`track_inflation_max`), m.
+    pub fn max_uncertainty(&self) -> f64 {
+        self.max_uncertainty
+    }
+
     /// Incorporate the contacts seen at time `t` by a vehicle at `own`
     /// (non-finite contacts are ignored). A track is dropped once it has not
     /// been seen for `track_timeout` *and* its predicted sphere is more than
