@@ -252,7 +252,7 @@ impl Default for ControlConfig {
             detour_rate: 1.2,
             detour_vertical_rate: 0.5,
             obstacle_margin: 3.0,
-            vehicle_margin: 1.0,
+            vehicle_margin: 2.0,
             braking_decel: 0.2,
             obstacle_band: 10.0,
             vehicle_band: 5.0,
