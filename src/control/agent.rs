@@ -739,17 +739,19 @@ impl Agent {
                 self.detour
                     .update_from(s_now, self.displacement, &self.detour_obstacles);
                 // the displacement moves towards the detour at most at
-                // `detour_rate` horizontally and `detour_vertical_rate` in
-                // depth, so a changed detour never jerks the leader and
-                // never climbs or dives out of the sonar's sight
+                // `detour_rate` across the line and `detour_vertical_rate`
+                // in depth, so a changed detour never jerks the leader and
+                // never climbs or dives out of the sonar's sight; the rates
+                // apply on the line's own axes, so a displacement made of
+                // lateral and vertical parts stays so on its way (clamped
+                // per earth axis, a change of side would slide the
+                // reference back along the line, and the leader's progress
+                // with it)
                 let rate = [cfg.detour_rate * dt, cfg.detour_vertical_rate * dt];
+                let [lat, vert] = self.detour.axes();
+                let axes = [(path_dir, rate[0]), (lat, rate[0]), (vert, rate[1])];
                 let step_towards = |from: [f64; 3], to: [f64; 3], steps: f64| {
-                    let mut r = from;
-                    for d in 0..3 {
-                        let max = steps * rate[usize::from(d == 2)];
-                        r[d] += (to[d] - from[d]).clamp(-max, max);
-                    }
-                    r
+                    step_displacement(from, to, steps, axes)
                 };
                 let target = self.detour.offset(self.s_ref);
                 self.displacement = step_towards(self.displacement, target, 1.0);
@@ -996,5 +998,72 @@ impl Agent {
     /// Time of the last accepted observation, s (`None` before the first).
     pub fn observed_at(&self) -> Option<f64> {
         self.state.map(|_| self.time)
+    }
+}
+
+/// `from` moved towards `to` by at most `steps × max` along each of the
+/// orthonormal `axes` (unit vector, largest move per step): the leader's
+/// displacement on its way to a new detour. On the line's own axes (along,
+/// lateral, vertical) a move between two displacements made of lateral and
+/// vertical parts never slides along the line.
+fn step_displacement(
+    from: [f64; 3],
+    to: [f64; 3],
+    steps: f64,
+    axes: [([f64; 3], f64); 3],
+) -> [f64; 3] {
+    let delta = [to[0] - from[0], to[1] - from[1], to[2] - from[2]];
+    let mut r = from;
+    for (e, max) in axes {
+        let max = steps * max;
+        let a = (delta[0] * e[0] + delta[1] * e[1] + delta[2] * e[2]).clamp(-max, max);
+        for d in 0..3 {
+            r[d] += a * e[d];
+        }
+    }
+    r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::step_displacement;
+
+    #[test]
+    fn a_change_of_detour_side_never_slides_the_reference_along_the_line() {
+        // a line heading south-south-east, as in a campaign world where the
+        // detour switched from one side of a cluster to the other
+        let h = (0.33f64 * 0.33 + 0.94 * 0.94).sqrt();
+        let dir = [0.33 / h, -0.94 / h, 0.0];
+        let lat = [-dir[1], dir[0], 0.0];
+        let vert = [0.0, 0.0, 1.0];
+        let axes = [(dir, 0.6), (lat, 0.6), (vert, 0.25)];
+        let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        let on = |l: f64, v: f64| {
+            [
+                l * lat[0] + v * vert[0],
+                l * lat[1] + v * vert[1],
+                l * lat[2] + v * vert[2],
+            ]
+        };
+        let (from, to) = (on(-80.0, -10.0), on(62.0, 4.0));
+        let mut d = from;
+        for k in 1..=400 {
+            let next = step_displacement(d, to, 1.0, axes);
+            assert!(dot(next, dir).abs() < 1e-9, "step {k}: {next:?}");
+            let (dl, dv) = (dot(next, lat) - dot(d, lat), dot(next, vert) - dot(d, vert));
+            assert!(
+                dl.abs() <= 0.6 + 1e-12 && dv.abs() <= 0.25 + 1e-12,
+                "{dl} {dv}"
+            );
+            d = next;
+        }
+        // 142 m across at 0.6 m per step: there after 237 steps
+        for k in 0..3 {
+            assert!((d[k] - to[k]).abs() < 1e-9, "{d:?} {to:?}");
+        }
+        // several steps at once move up to that many times the rate
+        let far = step_displacement(from, to, 10.0, axes);
+        assert!((dot(far, lat) - (-80.0 + 6.0)).abs() < 1e-9);
+        assert!((dot(far, vert) - (-10.0 + 2.5)).abs() < 1e-9);
     }
 }

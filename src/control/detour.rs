@@ -169,6 +169,13 @@ impl DetourPlanner {
         }
     }
 
+    /// The unit vectors every displacement is made of: lateral
+    /// (horizontal, perpendicular to the line) and vertical (perpendicular to
+    /// the line and to the lateral one; upwards for a level line).
+    pub fn axes(&self) -> [[f64; 3]; 2] {
+        [self.lat, self.vert]
+    }
+
     /// Plan through the free space of all known zones (the lattice mode of
     /// the module documentation) instead of choosing a way round each.
     pub fn set_lattice(&mut self, on: bool) {

@@ -50,6 +50,11 @@ pub struct Track {
 /// Contacts a track keeps for its velocity fit.
 const HISTORY: usize = 8;
 
+/// A contact whose radius is within this fraction of a track's (of the
+/// larger of the two) may re-acquire that track anywhere in its uncapped
+/// uncertainty ball (the association gate of [`Tracker::update_with_view`]).
+const RADIUS_TOLERANCE: f64 = 0.2;
+
 /// A contact this long after the track's last one re-acquires it: its
 /// position is taken as measured (the prediction across the gap, or where
 /// negative information moved the track, is not blended in) and no α-β
@@ -228,7 +233,12 @@ impl Tracker {
             if !valid {
                 continue;
             }
-            // nearest unused track inside the gate
+            // the nearest unused track inside its gate: the fixed gate,
+            // widened for a track of about the contact's size by how far
+            // that obstacle may have moved off its prediction since it was
+            // last pinned down (the uncapped uncertainty), so a lost
+            // obstacle found again re-acquires its track instead of
+            // leaving a ghost beside a new one
             let mut best: Option<(usize, f64)> = None;
             for (k, tr) in self.tracks.iter().enumerate() {
                 if self.used[k] {
@@ -236,7 +246,11 @@ impl Tracker {
                 }
                 let p = tr.predict(t);
                 let d = dist(p, c.position);
-                let gate = self.gate.max(0.5 * tr.radius.max(c.radius));
+                let size = tr.radius.max(c.radius);
+                let mut gate = self.gate.max(0.5 * size);
+                if (tr.radius - c.radius).abs() <= RADIUS_TOLERANCE * size {
+                    gate += tr.uncertainty_at(t, self.rate, f64::INFINITY);
+                }
                 if d <= gate && best.is_none_or(|(_, bd)| d < bd) {
                     best = Some((k, d));
                 }
@@ -441,6 +455,46 @@ mod tests {
         for (d, want) in [0.2, -0.1, 0.01].into_iter().enumerate() {
             assert!((v[d] - want).abs() < 1e-9, "{v:?}");
         }
+    }
+
+    #[test]
+    fn a_lost_obstacle_found_off_its_prediction_reacquires_its_track() {
+        let cfg = ControlConfig::default();
+        let still = |p: [f64; 3], radius: f64| Observation {
+            position: p,
+            radius,
+        };
+        let seen_for_4s = || {
+            let mut tr = Tracker::new(&cfg);
+            for k in 0..=8 {
+                tr.update(
+                    k as f64 * 0.5,
+                    [0.0; 3],
+                    &[still([100.0, 0.0, -100.0], 10.0)],
+                );
+            }
+            for k in 9..=100 {
+                tr.update(k as f64 * 0.5, [0.0; 3], &[]);
+            }
+            tr
+        };
+        // 46.5 s unseen: it may be 0.3 m/s × 46.5 s = 13.95 m off; found 12 m
+        // away (beyond the fixed 5 m gate) with its radius: the same track
+        let mut tr = seen_for_4s();
+        let uncapped = tr.uncapped_uncertainty(&tr.tracks()[0], 50.5);
+        assert!((uncapped - 13.95).abs() < 1e-9, "{uncapped}");
+        tr.update(50.5, [0.0; 3], &[still([100.0, 12.0, -100.0], 10.5)]);
+        assert_eq!(tr.tracks().len(), 1);
+        assert_eq!(tr.tracks()[0].id, 0);
+        assert_eq!(tr.tracks()[0].position, [100.0, 12.0, -100.0]);
+        // one of another size there is another obstacle
+        let mut tr = seen_for_4s();
+        tr.update(50.5, [0.0; 3], &[still([100.0, 12.0, -100.0], 20.0)]);
+        assert_eq!(tr.tracks().len(), 2);
+        // and one farther than it can have moved is another obstacle too
+        let mut tr = seen_for_4s();
+        tr.update(50.5, [0.0; 3], &[still([100.0, 20.0, -100.0], 10.0)]);
+        assert_eq!(tr.tracks().len(), 2);
     }
 
     #[test]
