@@ -249,7 +249,7 @@ impl Tracker {
                 let size = tr.radius.max(c.radius);
                 let mut gate = self.gate.max(0.5 * size);
                 if (tr.radius - c.radius).abs() <= RADIUS_TOLERANCE * size {
-                    gate += tr.uncertainty_at(t, self.rate, f64::INFINITY);
+                    gate += self.uncapped_uncertainty(tr, t);
                 }
                 if d <= gate && best.is_none_or(|(_, bd)| d < bd) {
                     best = Some((k, d));
