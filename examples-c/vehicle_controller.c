@@ -1,7 +1,8 @@
 /* One vehicle's controller inside a vehicle-software loop. Each vehicle runs
- * its own AuvfAgent, fed only its own state and sonar contacts and the
- * broadcasts the others sent this period (here exchanged through an array,
- * standing in for the acoustic modem). The same scenario is also run by an
+ * its own AuvfAgent, fed only its own state and sonar contacts, the
+ * broadcasts the others sent this period and (controller.share_contacts)
+ * the contacts they measured (here exchanged through arrays, standing in
+ * for the acoustic modem). The same scenario is also run by an
  * AuvfFormation; the program checks that both give bit-identical commands.
  *
  *   vehicle_controller SCENARIO.toml [PERIODS] */
@@ -35,12 +36,13 @@ int main(int argc, char **argv) {
     AuvfFormation *reference = NULL;
     AuvfAgent *agents[MAX_VEHICLES] = {0};
     AuvfBroadcast inbox[MAX_VEHICLES];
-    AuvfContact contacts[MAX_CONTACTS];
+    static AuvfContact contacts[MAX_VEHICLES][MAX_CONTACTS];
+    size_t ncs[MAX_VEHICLES] = {0};
     AuvfVehicleState vs;
     AuvfAgentReport rep;
     AuvfRunSettings rs;
     double cmd[5], ref[5];
-    size_t n = 0, i, k, periods, nc, mismatches = 0;
+    size_t n = 0, i, j, k, periods, mismatches = 0;
     int rc = 0;
     AuvfStatus st;
 
@@ -73,11 +75,16 @@ int main(int argc, char **argv) {
         /* Each vehicle: measure, then broadcast. */
         for (i = 0; i < n; ++i) {
             TRY(auvf_plant_vehicle_state(plant, i, &vs));
-            TRY(auvf_plant_sonar_contacts(plant, i, contacts, MAX_CONTACTS, &nc));
-            TRY(auvf_agent_observe(agents[i], t, &vs, contacts, nc));
-            TRY(auvf_formation_observe(reference, i, t, &vs, contacts, nc));
+            TRY(auvf_plant_sonar_contacts(plant, i, contacts[i], MAX_CONTACTS, &ncs[i]));
+            TRY(auvf_agent_observe(agents[i], t, &vs, contacts[i], ncs[i]));
+            TRY(auvf_formation_observe(reference, i, t, &vs, contacts[i], ncs[i]));
             TRY(auvf_agent_broadcast(agents[i], &inbox[i]));
         }
+        /* Each vehicle: add the contacts the others sent, in vehicle order. */
+        for (i = 0; i < n; ++i)
+            for (j = 0; j < n; ++j)
+                if (j != i && ncs[j] > 0)
+                    TRY(auvf_agent_share_contacts(agents[i], t, contacts[j], ncs[j]));
         /* Each vehicle: plan with what it received, command its thrusters. */
         TRY(auvf_formation_step(reference));
         for (i = 0; i < n; ++i) {

@@ -708,6 +708,30 @@ AuvfStatus auvf_agent_observe_ahead(AuvfAgent *agent,
                                     double lead);
 
 /**
+ * Add the sonar contacts another vehicle measured at time `t` (the same
+ * instant as this agent's last observation) to this agent's tracks, after
+ * [`auvf_agent_observe`] and before [`auvf_agent_solve`]: the hand-stepped
+ * counterpart of the sharing `AuvfFormation` does itself with
+ * `controller.share_contacts` (call once per neighbour, with the contacts
+ * that neighbour passed to its own observe; ignored when the scenario's
+ * `share_contacts` is off). Positive information only.
+ *
+ * Errors: a null agent, or `contacts` null with `n_contacts > 0`
+ * (`AUVF_STATUS_NULL_PARAMETER`); a contact with a non-finite position or
+ * a radius not finite and > 0 (`AUVF_STATUS_INVALID_PARAMETER`, nothing
+ * taken); a call before the first observation or after a rejected one
+ * (`AUVF_STATUS_INVALID_STATE`); a time other than the last observation's
+ * (`AUVF_STATUS_INVALID_PARAMETER`). The agent stays usable after each.
+ *
+ * # Safety
+ * `agent` must be a live handle, `contacts` point to `n_contacts` values.
+ */
+AuvfStatus auvf_agent_share_contacts(AuvfAgent *agent,
+                                     double t,
+                                     const AuvfContact *contacts,
+                                     size_t n_contacts);
+
+/**
  * Write this period's broadcast of the agent (after its observation) to
  * `*out`, to be sent to the other vehicles.
  *

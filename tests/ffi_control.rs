@@ -168,6 +168,7 @@ fn agents_match_the_formation_and_check_their_inputs() {
         let t = k as f64 * 0.5;
         observe_all(p, f, t);
         let mut inbox = Vec::new();
+        let mut seen = Vec::new();
         for (i, a) in agents.iter().enumerate() {
             let mut s = AuvfVehicleState::default();
             unsafe { auvf_plant_vehicle_state(p, i, &mut s) };
@@ -184,6 +185,18 @@ fn agents_match_the_formation_and_check_their_inputs() {
                 AuvfStatus::Ok
             );
             inbox.push(unsafe { b.assume_init() });
+            seen.push(cs[..nc].to_vec());
+        }
+        // share_contacts (the default): the others' contacts, in vehicle order
+        for (i, a) in agents.iter().enumerate() {
+            for (j, cs) in seen.iter().enumerate() {
+                if j != i && !cs.is_empty() {
+                    assert_eq!(
+                        unsafe { auvf_agent_share_contacts(*a, t, cs.as_ptr(), cs.len()) },
+                        AuvfStatus::Ok
+                    );
+                }
+            }
         }
         assert_eq!(unsafe { auvf_formation_step(f) }, AuvfStatus::Ok);
         for (i, a) in agents.iter().enumerate() {
@@ -239,6 +252,55 @@ fn agents_match_the_formation_and_check_their_inputs() {
     assert!(last_error().contains("before"), "{}", last_error());
     assert_eq!(
         unsafe { auvf_agent_observe(agents[0], 2.0, &s, ptr::null(), 0) },
+        AuvfStatus::Ok
+    );
+    // shared contacts: checked like the agent's own, of its own instant only
+    let contact = AuvfContact {
+        position: [50.0, 0.0, -100.0],
+        radius: 5.0,
+        ..AuvfContact::default()
+    };
+    assert_eq!(
+        unsafe { auvf_agent_share_contacts(ptr::null_mut(), 2.0, &contact, 1) },
+        AuvfStatus::NullParameter
+    );
+    assert_eq!(
+        unsafe { auvf_agent_share_contacts(agents[0], 2.0, ptr::null(), 1) },
+        AuvfStatus::NullParameter
+    );
+    assert_eq!(
+        unsafe { auvf_agent_share_contacts(agents[0], 2.0, &bad_contact, 1) },
+        AuvfStatus::InvalidParameter
+    );
+    assert!(last_error().contains("contacts[0]"), "{}", last_error());
+    assert_eq!(
+        unsafe { auvf_agent_share_contacts(agents[0], 1.5, &contact, 1) },
+        AuvfStatus::InvalidParameter
+    );
+    assert!(
+        last_error().contains("measurement time"),
+        "{}",
+        last_error()
+    );
+    assert_eq!(
+        unsafe { auvf_agent_share_contacts(agents[0], 2.0, &contact, 1) },
+        AuvfStatus::Ok
+    );
+    assert_eq!(
+        unsafe { auvf_agent_observe(agents[0], 2.5, &nan, ptr::null(), 0) },
+        AuvfStatus::InvalidParameter
+    );
+    assert_eq!(
+        unsafe { auvf_agent_share_contacts(agents[0], 2.0, &contact, 1) },
+        AuvfStatus::InvalidState
+    );
+    assert!(last_error().contains("rejected"), "{}", last_error());
+    assert_eq!(
+        unsafe { auvf_agent_observe(agents[0], 2.5, &s, ptr::null(), 0) },
+        AuvfStatus::Ok
+    );
+    assert_eq!(
+        unsafe { auvf_agent_share_contacts(agents[0], 2.5, &contact, 1) },
         AuvfStatus::Ok
     );
     assert_eq!(

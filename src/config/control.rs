@@ -184,6 +184,13 @@ pub struct ControlConfig {
     /// moved and shrunk to what the sonar did not cover (negative
     /// information), and the leader's detours clear the grown zone too.
     pub track_reachable_set: bool,
+    /// Every vehicle passes the contacts its sonar returned this period to
+    /// the others with its broadcast, and each adds its neighbours' contacts
+    /// of the same instant to its own tracks (positive information only; the
+    /// negative information stays its own sonar's). The paper shares no
+    /// detections (Section 2), so an obstacle only one vehicle's cone covers
+    /// stays unknown to the rest; see `docs/method.md`.
+    pub share_contacts: bool,
     /// A track not seen for this long is dropped, s …
     pub track_timeout: f64,
     /// ... unless its surface is nearer than this, m.
@@ -263,6 +270,7 @@ impl Default for ControlConfig {
             track_inflation_rate: 0.3,
             track_inflation_max: 15.0,
             track_reachable_set: true,
+            share_contacts: true,
             track_timeout: 120.0,
             track_drop_distance: 150.0,
             track_max_speed: 1.0,

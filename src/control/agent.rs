@@ -201,6 +201,8 @@ pub struct Agent {
     sonar: crate::plant::sonar::Sonar,
     problem: Problem,
     time: f64,
+    /// Time and position of the last accepted measurement (before any lead).
+    measured: Option<(f64, [f64; 3])>,
     state: Option<VehicleState>,
     plan: [f64; 5 * MAX_WINDOW],
     plan_len: usize,
@@ -343,6 +345,7 @@ impl Agent {
             limits,
             rng: crate::optim::rng_from_seed(seed),
             time: 0.0,
+            measured: None,
             state: None,
             plan: [0.0; 5 * MAX_WINDOW],
             plan_len: 0,
@@ -527,8 +530,52 @@ impl Agent {
         }
         self.time = t + lead;
         self.lead = lead;
+        self.measured = Some((t, state.position()));
         self.state = Some(ahead);
         Ok(())
+    }
+
+    /// Add the contacts a neighbour's sonar returned at time `t` to this
+    /// agent's tracks (`controller.share_contacts`), after this period's
+    /// [`Agent::observe`] and before [`Agent::solve`]. They are positive
+    /// information only: they pin down or start tracks, while what a
+    /// neighbour did *not* see moves nothing. Non-finite contacts are
+    /// skipped, as in [`Agent::observe`]. Returns the number of valid
+    /// contacts taken: 0 when `share_contacts` is off, so one scenario file switches
+    /// sharing for a formation and for agents run one by one alike.
+    ///
+    /// # Errors
+    /// [`Error::InvalidState`] before the first observation;
+    /// [`Error::InvalidInput`] when `t` is not the time of this agent's
+    /// last measurement (contacts are shared within one sample instant).
+    pub fn share(&mut self, t: f64, contacts: &[Observation]) -> Result<usize> {
+        let Some((tm, own)) = self.measured else {
+            return Err(Error::InvalidState(
+                "shared contacts given before the first observation".into(),
+            ));
+        };
+        if !(t.is_finite() && (t - tm).abs() <= 1e-9 * (1.0 + tm.abs())) {
+            return Err(Error::input(
+                "shared contacts' time",
+                format!("{t} s: expected the agent's last measurement time {tm} s"),
+            ));
+        }
+        if !self.cfg.share_contacts {
+            return Ok(0);
+        }
+        self.tracker.update_with_view(tm, own, None, contacts);
+        Ok(contacts
+            .iter()
+            .filter(|c| {
+                c.position.iter().all(|v| v.is_finite()) && c.radius.is_finite() && c.radius > 0.0
+            })
+            .count())
+    }
+
+    /// Whether this agent takes its neighbours' contacts
+    /// (`controller.share_contacts`).
+    pub fn shares_contacts(&self) -> bool {
+        self.cfg.share_contacts
     }
 
     fn progress(&self, p: &[f64; 3]) -> f64 {

@@ -6,7 +6,10 @@
 //! broadcasts its pose and velocity measured at t_k together with the
 //! trajectory it planned at t_(k−1) re-anchored at that pose; every agent
 //! solves with the broadcasts of period k (for a sender whose link is down,
-//! the last one received, which ages). The agents solve independently, each
+//! the last one received, which ages). With `controller.share_contacts`
+//! (on by default; the paper shares no detections) each broadcast also
+//! carries the sender's sonar contacts of t_k, which every receiver adds to
+//! its tracks before solving ([`Agent::share`]). The agents solve independently, each
 //! with its own random stream, so solving them on several threads gives
 //! results bit-identical to the sequential order.
 //!
@@ -46,6 +49,10 @@ pub struct Formation {
     monitors: Vec<ActuatorMonitor>,
     rejected: Vec<bool>,
     neighbor_stale: Vec<bool>,
+    /// Each agent's accepted contacts of its last observation and their
+    /// time, passed on to the others at the next step when
+    /// `share_contacts` is on.
+    contacts: Vec<(f64, Vec<Observation>)>,
 }
 
 impl Formation {
@@ -70,6 +77,7 @@ impl Formation {
             monitors: agents.iter().map(|a| a.actuator_monitor()).collect(),
             rejected: vec![false; n],
             neighbor_stale: vec![false; n],
+            contacts: (0..n).map(|_| (f64::NAN, Vec::with_capacity(16))).collect(),
             agents,
             links: vec![true; n],
             last: vec![None; n],
@@ -174,10 +182,15 @@ impl Formation {
             Ok(()) => {
                 self.rejected[i] = false;
                 self.monitors[i].observe(t, &state, applied);
+                let (tc, c) = &mut self.contacts[i];
+                *tc = t;
+                c.clear();
+                c.extend_from_slice(contacts);
                 Ok(())
             }
             Err(e) => {
                 self.rejected[i] = true;
+                self.contacts[i].0 = f64::NAN;
                 Err(e)
             }
         }
@@ -189,6 +202,32 @@ impl Formation {
     pub fn reject_observation(&mut self, i: usize) {
         if let Some(r) = self.rejected.get_mut(i) {
             *r = true;
+            self.contacts[i].0 = f64::NAN;
+        }
+    }
+
+    /// With `share_contacts`, give agent `i` the contacts of every other
+    /// agent whose link is up and whose accepted observation has the same
+    /// time as agent `i`'s (the sample instant of this period), in vehicle
+    /// order.
+    fn share_contacts_with(&mut self, i: usize) {
+        if self.rejected[i] || !self.agents[i].shares_contacts() {
+            return;
+        }
+        let t = self.contacts[i].0;
+        for k in 0..self.agents.len() {
+            let (tk, c) = &self.contacts[k];
+            if k == i || !self.links[k] || self.rejected[k] || *tk != t || c.is_empty() {
+                continue;
+            }
+            // the time matches the agent's own measurement, so this cannot fail
+            let _ = self.agents[i].share(t, c);
+        }
+    }
+
+    fn share_all_contacts(&mut self) {
+        for i in 0..self.agents.len() {
+            self.share_contacts_with(i);
         }
     }
 
@@ -254,6 +293,7 @@ impl Formation {
     /// # Errors
     /// The first agent's failure, as [`Agent::solve`].
     pub fn step(&mut self) -> Result<()> {
+        self.share_all_contacts();
         self.current.clear();
         for (i, a) in self.agents.iter().enumerate() {
             if self.links[i] {
@@ -350,6 +390,7 @@ impl Formation {
         if i >= self.agents.len() {
             return Err(Error::input("vehicle index", format!("{i} out of range")));
         }
+        self.share_contacts_with(i);
         self.current.clear();
         for (k, a) in self.agents.iter().enumerate() {
             if self.links[k] {

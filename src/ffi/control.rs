@@ -578,6 +578,7 @@ pub struct AuvfAgent {
     inner: Agent,
     observed: bool,
     observations: Vec<Observation>,
+    shared: Vec<Observation>,
     broadcasts: Vec<Broadcast>,
     monitor: ActuatorMonitor,
     rejected: bool,
@@ -601,6 +602,7 @@ fn new_agent(s: &Scenario, vehicle: usize) -> Result<AuvfAgent, FfiError> {
         inner,
         observed: false,
         observations: Vec::with_capacity(16),
+        shared: Vec::with_capacity(16),
         broadcasts: Vec::with_capacity(s.vehicles.len()),
     })
 }
@@ -704,6 +706,46 @@ pub unsafe extern "C" fn auvf_agent_observe_ahead(
             a.observed = true;
         }
         r
+    })
+}
+
+/// Add the sonar contacts another vehicle measured at time `t` (the same
+/// instant as this agent's last observation) to this agent's tracks, after
+/// [`auvf_agent_observe`] and before [`auvf_agent_solve`]: the hand-stepped
+/// counterpart of the sharing `AuvfFormation` does itself with
+/// `controller.share_contacts` (call once per neighbour, with the contacts
+/// that neighbour passed to its own observe; ignored when the scenario's
+/// `share_contacts` is off). Positive information only.
+///
+/// Errors: a null agent, or `contacts` null with `n_contacts > 0`
+/// (`AUVF_STATUS_NULL_PARAMETER`); a contact with a non-finite position or
+/// a radius not finite and > 0 (`AUVF_STATUS_INVALID_PARAMETER`, nothing
+/// taken); a call before the first observation or after a rejected one
+/// (`AUVF_STATUS_INVALID_STATE`); a time other than the last observation's
+/// (`AUVF_STATUS_INVALID_PARAMETER`). The agent stays usable after each.
+///
+/// # Safety
+/// `agent` must be a live handle, `contacts` point to `n_contacts` values.
+#[no_mangle]
+pub unsafe extern "C" fn auvf_agent_share_contacts(
+    agent: *mut AuvfAgent,
+    t: f64,
+    contacts: *const AuvfContact,
+    n_contacts: usize,
+) -> AuvfStatus {
+    guard(|| {
+        // SAFETY: per the contract.
+        let a = unsafe { ptr::as_mut(agent, "agent") }?;
+        if a.rejected {
+            return Err(crate::Error::InvalidState(
+                "the agent's observation of this period was rejected; observe again first".into(),
+            )
+            .into());
+        }
+        // SAFETY: per the contract.
+        unsafe { contacts_in(contacts, n_contacts, &mut a.shared) }?;
+        a.inner.share(t, &a.shared)?;
+        Ok(())
     })
 }
 

@@ -8,7 +8,10 @@
 //! position, window P, cost, compute time and feasibility, and the
 //! tracking metrics of [`crate::metrics`] (IAE, GS, VC, Tc, goal), and
 //! every vehicle's fault bits (`auv[i].faults`, see [`crate::control::fault`];
-//! the scenario's `[faults]` broadcast losses are applied here).
+//! the scenario's `[faults]` broadcast losses are applied here). With the
+//! scenario's `controller.share_contacts` (the default) every vehicle's
+//! sonar contacts reach the others' tracks inside the FMU, as in
+//! [`crate::control::Formation::step`]; no extra variables are needed.
 //!
 //! A non-finite or out-of-range input is refused by `fmi2SetReal` with
 //! `fmi2Error` before any value is applied: the command outputs keep the

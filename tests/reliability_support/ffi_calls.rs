@@ -391,6 +391,18 @@ pub fn run(data: &[u8]) {
                 if let Some(a) = h.agents.get(b.below(6)).copied() {
                     check("auvf_agent_observe", auvf_agent_observe(a, t, ps, pc, n));
                 }
+                // another vehicle's contacts, at this or another time
+                if let Some(a) = h.agents.get(b.below(6)).copied() {
+                    let ts = if b.below(3) == 0 {
+                        b.f64_in(-1.0, 30.0)
+                    } else {
+                        t
+                    };
+                    check(
+                        "auvf_agent_share_contacts",
+                        auvf_agent_share_contacts(a, ts, pc, n),
+                    );
+                }
             },
             11 => unsafe {
                 if h.steps < 6 {
