@@ -205,7 +205,9 @@ def test_without_compensation_the_delay_leaves_the_spread(runs):
     assert s["goal_reached"] and s["failed_solves"] == 0
     assert info["time"] < 400.0
     far = {k for k, *_ in outside_spread(runs, s)}
-    assert {"iae", "gs", "vc"} <= far, far
+    # iae and gs move far in every build measured; vc did (5 sd) until the
+    # contacts were shared (then +27 % against the seeds' spread of vc)
+    assert {"iae", "gs"} <= far, far
 
 
 def test_a_bad_fmu_fails_the_libcosim_subprocess_not_the_test_run(tmp_path):
