@@ -43,6 +43,7 @@ fn a_realistic_program_reaches_every_handle_s_deep_calls() {
         "auvf_metrics_new",
         "auvf_formation_step",
         "auvf_agent_solve",
+        "auvf_agent_share_contacts",
         "auvf_metrics_record_solves",
         "auvf_plant_advance",
         "auvf_formation_faults",

@@ -680,6 +680,18 @@ pub fn run(data: &[u8]) {
                         bcs.push(bc);
                     }
                 }
+                // each agent: a contact another vehicle measured at t
+                let shared = AuvfContact {
+                    position: [60.0, 0.0, -100.0],
+                    radius: 5.0,
+                    ..AuvfContact::default()
+                };
+                for &a in &h.agents {
+                    check(
+                        "auvf_agent_share_contacts",
+                        auvf_agent_share_contacts(a, t, &shared, 1),
+                    );
+                }
                 for &a in &h.agents {
                     if h.solves < 12 {
                         h.solves += 1;
