@@ -564,12 +564,7 @@ impl Agent {
             return Ok(0);
         }
         self.tracker.update_with_view(tm, own, None, contacts);
-        Ok(contacts
-            .iter()
-            .filter(|c| {
-                c.position.iter().all(|v| v.is_finite()) && c.radius.is_finite() && c.radius > 0.0
-            })
-            .count())
+        Ok(contacts.iter().filter(|c| c.is_valid()).count())
     }
 
     /// Whether this agent takes its neighbours' contacts

@@ -19,6 +19,13 @@ pub struct Observation {
     pub radius: f64,
 }
 
+impl Observation {
+    /// Whether the contact can be used: a finite centre and a finite radius > 0.
+    pub fn is_valid(&self) -> bool {
+        self.position.iter().all(|v| v.is_finite()) && self.radius.is_finite() && self.radius > 0.0
+    }
+}
+
 /// A tracked obstacle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Track {
@@ -228,9 +235,7 @@ impl Tracker {
         self.used.clear();
         self.used.resize(self.tracks.len(), false);
         for c in contacts {
-            let valid =
-                c.position.iter().all(|v| v.is_finite()) && c.radius.is_finite() && c.radius > 0.0;
-            if !valid {
+            if !c.is_valid() {
                 continue;
             }
             // the nearest unused track inside its gate: the fixed gate,
