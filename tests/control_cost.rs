@@ -140,6 +140,7 @@ fn j3_and_hard_constraint_hand_computed() {
     p.start.nu = [0.0; 5];
     let mut n = NeighborTerm {
         positions: [[0.0; 3]; auv_formation::config::control::MAX_WINDOW],
+        velocities: [[0.0; 3]; auv_formation::config::control::MAX_WINDOW],
         margin: 1.0,
         band_weight: 1.0,
     };
@@ -148,6 +149,21 @@ fn j3_and_hard_constraint_hand_computed() {
     let t = p.terms(&u);
     assert!((t.j3 - 1.0 / (16.0 * 0.0005 + eps)).abs() < 1e-9);
     assert!((t.violation - 2.0).abs() < 1e-12);
+    // braking reserve for a neighbour too, from its broadcast velocity:
+    // 8 m away closing at 1 m/s needs 5 + 1 + 1²/(2·0.2) = 8.5 m
+    p.neighbors[0].positions[0] = [8.0, 0.0, -100.0];
+    p.neighbors[0].velocities[0] = [-1.0, 0.0, 0.0];
+    let t = p.terms(&u);
+    assert!((t.violation - 0.5).abs() < 1e-9, "{}", t.violation);
+    // 10 m away it has 1.5 m to spare
+    p.neighbors[0].positions[0] = [10.0, 0.0, -100.0];
+    assert_eq!(p.terms(&u).violation, 0.0);
+    // moving away (or stale: velocity 0) it needs no reserve at 8 m
+    p.neighbors[0].positions[0] = [8.0, 0.0, -100.0];
+    p.neighbors[0].velocities[0] = [1.0, 0.0, 0.0];
+    assert_eq!(p.terms(&u).violation, 0.0);
+    p.neighbors[0].velocities[0] = [0.0; 3];
+    assert_eq!(p.terms(&u).violation, 0.0);
     // non-finite plans are the worst
     assert_eq!(p.cost(&[f64::NAN, 0.0, 0.0, 0.0, 0.0]), f64::INFINITY);
 }
@@ -333,12 +349,17 @@ fn dropping_unreachable_neighbors_changes_no_cost_by_a_bit() {
     };
     let at = |x: f64, y: f64| NeighborTerm {
         positions: [[x, y, -100.0]; auv_formation::config::control::MAX_WINDOW],
+        velocities: [[0.0; 3]; auv_formation::config::control::MAX_WINDOW],
         margin: 1.0,
         band_weight: 1.0,
     };
     // 14 m away (within reach: warning 10 m, danger 5 + 1 + band 5, plus
     // up to 2.5·2 m of travel), 40 m away (out of reach)
     p.neighbors = vec![at(10.0, 10.0), at(0.0, 40.0), at(-12.0, 3.0)];
+    // 25 m ahead and closing at 1.5 m/s: its braking reserve keeps it in reach
+    let mut closing = at(25.0, 0.0);
+    closing.velocities = [[-1.5, 0.0, 0.0]; auv_formation::config::control::MAX_WINDOW];
+    p.neighbors.push(closing);
     let mut rng = auv_formation::optim::rng_from_seed(7);
     let plans: Vec<Vec<f64>> = (0..200)
         .map(|_| {
@@ -351,9 +372,10 @@ fn dropping_unreachable_neighbors_changes_no_cost_by_a_bit() {
     p.drop_unreachable_neighbors();
     assert_eq!(
         p.neighbors.len(),
-        2,
+        3,
         "the 40 m neighbour goes, the others stay"
     );
+    assert_eq!(p.neighbors[2].positions[0], [25.0, 0.0, -100.0]);
     let after: Vec<u64> = plans.iter().map(|u| p.cost(u).to_bits()).collect();
     assert_eq!(before, after);
 }

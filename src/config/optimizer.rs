@@ -52,7 +52,7 @@ pub struct OptimizerConfig {
     pub amplitude: f64,
     /// MLoTFWA minimum amplitude at the start of a solve (1.0, units of A).
     pub min_amplitude_init: f64,
-    /// MLoTFWA minimum amplitude at the end of a solve (1e-4, units of A).
+    /// MLoTFWA minimum amplitude at the end of a solve (1e-12, units of A; also the core amplitude's floor).
     pub min_amplitude_final: f64,
     /// MLoTFWA Gaussian sparks in the first generation z_init (140, a count).
     pub gaussian_init: f64,
@@ -61,16 +61,25 @@ pub struct OptimizerConfig {
     /// MLoTFWA learning factor γ (0.4).
     pub learning_rate: f64,
     /// MLoTFWA: read z_init / z_fin as percentages of the generation's
-    /// explosion sparks instead of counts (false).
+    /// explosion sparks instead of counts (true).
     pub gaussian_as_percent: bool,
-    /// MLoTFWA minimum-amplitude schedule: `efwa` or `dynamic`.
+    /// MLoTFWA minimum-amplitude schedule: `efwa`, `geometric`, `dynamic` or `success`.
     pub amplitude_schedule: AmplitudeSchedule,
     /// MLoTFWA Gaussian-spark form: `scale`, `toward_best` or `toward_best_line`.
     pub gaussian_mutation: GaussianMutation,
     /// MLoTFWA with the dynamic schedule: largest amplitude as a multiple of
     /// the core amplitude (`inf`: unbounded).
     pub amplitude_cap: f64,
-    /// MLoTFWA: add GFWA's guided spark to each firework's explosion (false).
+    /// MLoTFWA with the success schedule: the share of the core firework's
+    /// sparks that must beat it for its amplitude to grow (0.2).
+    pub success_rate: f64,
+    /// MLoTFWA dynamic / success schedules: the core amplitude's factor after
+    /// a success (1.2).
+    pub core_amplification: f64,
+    /// MLoTFWA dynamic / success schedules: the core amplitude's factor
+    /// otherwise (0.8).
+    pub core_reduction: f64,
+    /// MLoTFWA: add GFWA's guided spark to each firework's explosion (true).
     pub guided_sparks: bool,
     /// FWA spark-count lower bound a (0.04).
     pub fwa_spark_min_fraction: f64,
@@ -124,6 +133,9 @@ impl Default for OptimizerConfig {
             amplitude_schedule: m.amplitude_schedule,
             gaussian_mutation: m.gaussian_mutation,
             amplitude_cap: m.amplitude_cap,
+            success_rate: m.success_rate,
+            core_amplification: m.core_amplification,
+            core_reduction: m.core_reduction,
             guided_sparks: m.guided_sparks,
             fwa_spark_min_fraction: f.spark_min_fraction,
             fwa_spark_max_fraction: f.spark_max_fraction,
@@ -212,6 +224,9 @@ impl OptimizerConfig {
             amplitude_schedule: self.amplitude_schedule,
             gaussian_mutation: self.gaussian_mutation,
             amplitude_cap: self.amplitude_cap,
+            success_rate: self.success_rate,
+            core_amplification: self.core_amplification,
+            core_reduction: self.core_reduction,
             guided_sparks: self.guided_sparks,
         }
     }

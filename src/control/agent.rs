@@ -738,6 +738,7 @@ impl Agent {
             let stale = age > cfg.broadcast_max_age;
             let mut n = NeighborTerm {
                 positions: [[0.0; 3]; MAX_WINDOW],
+                velocities: [[0.0; 3]; MAX_WINDOW],
                 margin: cfg.vehicle_margin
                     + (cfg.stale_inflation_rate * (age - dt).max(0.0))
                         .min(self.zones.vehicle_warning),
@@ -749,7 +750,11 @@ impl Agent {
                 } else {
                     t + dt * (j + 1) as f64
                 };
-                n.positions[j] = bc.point_at(tj).position;
+                let pt = bc.point_at(tj);
+                n.positions[j] = pt.position;
+                if !stale {
+                    n.velocities[j] = pt.velocity;
+                }
             }
             prob.neighbors.push(n);
         }

@@ -50,6 +50,8 @@ pub struct ObstacleTerm {
 pub struct NeighborTerm {
     /// Its predicted positions at k+1 … k+P, m.
     pub positions: [[f64; 3]; MAX_WINDOW],
+    /// Its predicted velocities at k+1 … k+P, m/s (0 for a stale one).
+    pub velocities: [[f64; 3]; MAX_WINDOW],
     /// Extra margin added to the vehicle danger zone, m.
     pub margin: f64,
     /// Scale of the repulsive band around it (the leader does not yield to
@@ -242,8 +244,14 @@ impl Problem {
         let [vd, vw] = self.weights.vehicle_zones;
         let vb = self.weights.bands[1];
         let (p, dt) = (self.p.min(MAX_WINDOW), m.dt);
+        let inv2a = 0.5 / self.weights.braking_decel;
         self.neighbors.retain(|n| {
-            let reach = vw.max(vd + n.margin + vb);
+            let vn = n.velocities[..p]
+                .iter()
+                .map(|v| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt())
+                .fold(0.0f64, f64::max);
+            let brake = (vmax + vn) * (vmax + vn) * inv2a;
+            let reach = vw.max(vd + n.margin + brake + vb);
             (0..p).any(|j| {
                 let q = &n.positions[j];
                 let d = ((q[0] - y0[0]).powi(2) + (q[1] - y0[1]).powi(2) + (q[2] - y0[2]).powi(2))
@@ -359,7 +367,19 @@ impl Problem {
                 } else if d < vw {
                     t.j3 += 1.0 / (d2 * g2 + eps);
                 }
-                let clearance = d - (vd + n.margin);
+                let v = &n.velocities[j];
+                let closing = if d > 1e-9 {
+                    ((rate[0] - v[0]) * dx[0] + (rate[1] - v[1]) * dx[1] + (rate[2] - v[2]) * dx[2])
+                        / d
+                } else {
+                    0.0
+                };
+                let brake = if closing > 0.0 {
+                    closing * closing * inv2a
+                } else {
+                    0.0
+                };
+                let clearance = d - (vd + n.margin + brake);
                 if clearance < 0.0 {
                     t.violation -= clearance;
                 }

@@ -6,16 +6,21 @@
 //! 1. **Explosion** (Eqs. 19–23): firework i throws `ŝ_i` sparks (Eq. 19
 //!    bounded by Eq. 20 to `[round(a·m), round(b·m)]`) with amplitude `A_i`
 //!    (Eq. 21), floored at a minimum amplitude that shrinks with the budget
-//!    (EFWA's schedule by default, [`AmplitudeSchedule`]); each spark moves
+//!    (EFWA's schedule); by default the best (core) firework's amplitude is
+//!    adapted instead by the 1/5 success rule: ×1.2 after a generation in
+//!    which more than a fifth of its sparks beat it, ×0.8 otherwise
+//!    ([`AmplitudeSchedule::Success`]; Eq. 21 gives it ≈ 0, and the paper
+//!    does not say what it uses). Each spark moves
 //!    `z = max(1, round(d·U(0,1)))` random coordinates by `A_i · w_k · Lévy`
 //!    (w_k the box width in that coordinate, Lévy per Eq. 23 with its factor
 //!    0.01) and is reflected into the box (Eq. 24). Then (default on,
 //!    `guided_sparks`) one **guided spark** per firework as in GFWA: the
 //!    firework plus the mean of its best 20 % sparks minus the mean of its
 //!    worst 20 %, reflected into the box.
-//! 2. **Gaussian sparks** (Eqs. 25–26): `z_j` times per generation (a count,
-//!    falling linearly from `z_init` to `z_fin` over the budget; optionally a
-//!    percentage of the generation's explosion sparks), a copy of a
+//! 2. **Gaussian sparks** (Eqs. 25–26): `z_j` per generation, falling
+//!    linearly from `z_init` to `z_fin` over the budget, read by default as a
+//!    percentage of the generation's explosion sparks (140 % → 70 %;
+//!    `gaussian_as_percent = false` reads it as a count), a copy of a
 //!    random firework or explosion spark is mutated — by default one random
 //!    coordinate multiplied by `N(1, 1)` and reflected into the box
 //!    ([`GaussianMutation`] lists EFWA's alternatives).
@@ -31,12 +36,13 @@
 //! The guided spark is not in the paper: it is the one addition, chosen
 //! because it is what lifts MLoTFWA at every budget measured
 //! (`docs/optimizers.md`, "Variants measured"); with `guided_sparks = false`
-//! the algorithm is the paper's alone.
+//! the algorithm is the paper's alone (with the paper's open points — the
+//! core amplitude, z as count or percentage — settled as above).
 //!
 //! Evaluations per generation: `Σ ŝ_i` (between `n·round(a·m)` and
 //! `n·round(b·m)`; 50–70 with the defaults) `+ n` guided sparks `+ z_j`
-//! (140 → 70) `+` at most `n − 1` for loser elimination; `n` more at
-//! initialisation.
+//! (140 % → 70 % of `Σ ŝ_i`; 140 → 70 as a count) `+` at most `n − 1` for
+//! loser elimination; `n` more at initialisation.
 //! `docs/optimizers.md` lists every choice where the paper is unclear.
 //!
 //! ## References
@@ -49,6 +55,8 @@
 //!   Multimodal Function Optimization", IEEE Trans. Evol. Comput. 22(5).
 //! * Zheng, Janecek, Li, Tan (2014), "Dynamic Search in Fireworks
 //!   Algorithm", IEEE CEC 2014 (dynFWA's core-firework amplitude, ×1.2 / ×0.9).
+//! * Rechenberg (1973), "Evolutionsstrategie" (the 1/5 success rule that
+//!   drives the core amplitude here).
 //! * Li, Zheng, Tan (2017), "The Effect of Information Utilization:
 //!   Introducing a Novel Guiding Spark in the Fireworks Algorithm", IEEE TEVC
 //!   21(1) (GFWA's guided spark, σ = 0.2).
@@ -74,7 +82,8 @@ pub struct MlotfwaParams {
     pub amplitude: f64,
     /// Minimum amplitude at the start of the budget, same units as A (1.0).
     pub min_amplitude_init: f64,
-    /// Minimum amplitude at the end of the budget (1e-4).
+    /// Minimum amplitude at the end of the budget, and the core amplitude's
+    /// floor with the dynamic and success schedules (1e-12).
     pub min_amplitude_final: f64,
     /// Gaussian sparks in the first generation, z_init (140).
     pub gaussian_init: f64,
@@ -83,7 +92,8 @@ pub struct MlotfwaParams {
     /// Learning factor γ of the second grade (0.4).
     pub learning_rate: f64,
     /// Read z_j as a percentage of the generation's explosion sparks instead
-    /// of a count (false: a count, as `G = Σ z_j` "repetitions" suggests).
+    /// of a count (true; false reads it as a count, as `G = Σ z_j`
+    /// "repetitions" suggests).
     pub gaussian_as_percent: bool,
     /// How the minimum amplitude evolves (see [`AmplitudeSchedule`]).
     pub amplitude_schedule: AmplitudeSchedule,
@@ -92,9 +102,19 @@ pub struct MlotfwaParams {
     /// Add GFWA's guided spark to each firework's explosion (one evaluation
     /// per firework and generation; see [`GUIDE_FRACTION`]).
     pub guided_sparks: bool,
-    /// With [`AmplitudeSchedule::Dynamic`]: the largest amplitude of any
+    /// With [`AmplitudeSchedule::Dynamic`] or [`AmplitudeSchedule::Success`]: the largest amplitude of any
     /// firework, as a multiple of the core amplitude (`inf`: Eq. 21 unbounded).
     pub amplitude_cap: f64,
+    /// With [`AmplitudeSchedule::Success`]: the share of the core firework's
+    /// explosion sparks that must beat it for the core amplitude to grow
+    /// (0.2, Rechenberg's 1/5).
+    pub success_rate: f64,
+    /// With the dynamic and success schedules: the core amplitude's factor
+    /// after a successful generation (dynFWA's 1.2).
+    pub core_amplification: f64,
+    /// With the dynamic and success schedules: the core amplitude's factor
+    /// otherwise (0.8, [`SUCCESS_REDUCTION`]; dynFWA's is 0.9).
+    pub core_reduction: f64,
 }
 
 /// How the minimum explosion amplitude (in practice the best firework's
@@ -110,10 +130,18 @@ pub enum AmplitudeSchedule {
     /// ([`geometric_min_amplitude`]), a floor for every firework.
     Geometric,
     /// dynFWA's core amplitude: it starts at `min_amplitude_init`, is
-    /// multiplied by [`CORE_AMPLIFICATION`] after a generation that lowered the
-    /// best cost and by [`CORE_REDUCTION`] otherwise, kept within
+    /// multiplied by `core_amplification` after a generation in which a spark
+    /// of the core firework beat it and by `core_reduction` otherwise, kept within
     /// `[min_amplitude_final, amplitude]`, and is the floor of every firework.
     Dynamic,
+    /// A core amplitude adapted by the success rate of the core firework's
+    /// explosion sparks (Rechenberg's 1/5 rule applied to dynFWA's core): it
+    /// starts at `min_amplitude_init`, is multiplied by
+    /// `core_amplification` after a generation in which more than
+    /// `success_rate` of the core's sparks beat it and by `core_reduction`
+    /// otherwise, kept within
+    /// `[min_amplitude_final, amplitude]`, and is the floor of every firework.
+    Success,
 }
 
 /// The form of a Gaussian spark (Eqs. 25–26; the extracted text lost the operator).
@@ -139,6 +167,13 @@ pub const GUIDE_FRACTION: f64 = 0.2;
 pub const CORE_AMPLIFICATION: f64 = 1.2;
 /// dynFWA's reduction of the core amplitude otherwise (0.9).
 pub const CORE_REDUCTION: f64 = 0.9;
+/// The default core reduction of [`AmplitudeSchedule::Success`] (0.8):
+/// faster than dynFWA's 0.9, which converges too slowly for MLoTFWA's
+/// ≈ 20 core sparks per generation (`docs/optimizers.md`, "Variants measured").
+pub const SUCCESS_REDUCTION: f64 = 0.8;
+/// The success rate above which [`AmplitudeSchedule::Success`] amplifies
+/// the core amplitude (Rechenberg's 1/5).
+pub const SUCCESS_RATE: f64 = 0.2;
 
 impl Default for MlotfwaParams {
     fn default() -> Self {
@@ -149,15 +184,18 @@ impl Default for MlotfwaParams {
             spark_max_fraction: 1.0,
             amplitude: 20.0,
             min_amplitude_init: 1.0,
-            min_amplitude_final: 1e-4,
+            min_amplitude_final: 1e-12,
             gaussian_init: 140.0,
             gaussian_final: 70.0,
             learning_rate: 0.4,
-            gaussian_as_percent: false,
-            amplitude_schedule: AmplitudeSchedule::Efwa,
+            gaussian_as_percent: true,
+            amplitude_schedule: AmplitudeSchedule::Success,
             gaussian_mutation: GaussianMutation::Scale,
             amplitude_cap: f64::INFINITY,
             guided_sparks: true,
+            success_rate: SUCCESS_RATE,
+            core_amplification: CORE_AMPLIFICATION,
+            core_reduction: SUCCESS_REDUCTION,
         }
     }
 }
@@ -202,6 +240,15 @@ impl MlotfwaParams {
         }
         if self.amplitude_cap.is_nan() || self.amplitude_cap <= 0.0 {
             return e("amplitude_cap", "must be a positive number (or inf)");
+        }
+        if !(self.success_rate >= 0.0 && self.success_rate < 1.0) {
+            return e("success_rate", "must lie in [0, 1)");
+        }
+        if !(self.core_amplification >= 1.0 && self.core_amplification <= 10.0) {
+            return e("core_amplification", "must lie in [1, 10]");
+        }
+        if !(self.core_reduction > 0.0 && self.core_reduction <= 1.0) {
+            return e("core_reduction", "must lie in (0, 1]");
         }
         if !(self.learning_rate > 0.0 && self.learning_rate < 1.0) {
             return e("learning_rate", "must lie in (0, 1)");
@@ -266,15 +313,18 @@ pub fn geometric_min_amplitude(init: f64, fin: f64, p: f64) -> f64 {
     init * (fin.max(init * 1e-300) / init).powf(p)
 }
 
-/// dynFWA's update of the core amplitude: `×` [`CORE_AMPLIFICATION`] after
-/// an improvement, `×` [`CORE_REDUCTION`] otherwise, kept within `[lo, hi]`.
-pub fn core_amplitude(amp: f64, improved: bool, lo: f64, hi: f64) -> f64 {
-    let f = if improved {
-        CORE_AMPLIFICATION
-    } else {
-        CORE_REDUCTION
-    };
+/// dynFWA's update of the core amplitude: `× up` after an improvement
+/// (dynFWA: [`CORE_AMPLIFICATION`]), `× down` otherwise
+/// ([`CORE_REDUCTION`]), kept within `[lo, hi]`.
+pub fn core_amplitude(amp: f64, improved: bool, up: f64, down: f64, lo: f64, hi: f64) -> f64 {
+    let f = if improved { up } else { down };
     (amp * f).clamp(lo, hi)
+}
+
+/// The success test of [`AmplitudeSchedule::Success`]: more than
+/// `rate · thrown` of the core firework's `thrown` sparks beat it (`won`).
+pub fn succeeded(won: usize, thrown: usize, rate: f64) -> bool {
+    thrown > 0 && won as f64 > rate * thrown as f64
 }
 
 /// The Gaussian-spark count of Eq. 26 at budget fraction `p = j / g_max`:
@@ -467,7 +517,10 @@ impl Mlotfwa {
         for a in &mut self.amps {
             *a = a.max(amin);
         }
-        if self.params.amplitude_schedule == AmplitudeSchedule::Dynamic {
+        if matches!(
+            self.params.amplitude_schedule,
+            AmplitudeSchedule::Dynamic | AmplitudeSchedule::Success
+        ) {
             // The fireworks are sorted: firework 0 is the core (best) one.
             self.amps[0] = self.core_amp;
             let cap = self.params.amplitude_cap * self.core_amp;
@@ -524,12 +577,17 @@ impl Mlotfwa {
             // dynFWA: amplify when a spark of the core firework improved on it.
             let improved =
                 (0..n_expl).any(|q| self.pool_parent[q] == 0 && self.pool_cost[q] < best_before);
-            self.core_amp = core_amplitude(
-                self.core_amp,
-                improved,
-                self.params.min_amplitude_final,
-                self.params.amplitude,
-            );
+            self.core_amp = self.adapt_core(improved);
+        } else if self.params.amplitude_schedule == AmplitudeSchedule::Success {
+            let (mut won, mut thrown) = (0usize, 0usize);
+            for q in 0..n_expl {
+                if self.pool_parent[q] == 0 {
+                    thrown += 1;
+                    won += usize::from(self.pool_cost[q] < best_before);
+                }
+            }
+            let improved = succeeded(won, thrown, self.params.success_rate);
+            self.core_amp = self.adapt_core(improved);
         }
 
         // 2. Gaussian sparks.
@@ -616,6 +674,18 @@ impl Mlotfwa {
         let remaining = self.ev.remaining_generations(per_gen).min(1e12);
         self.eliminate_losers(obj, rng, remaining);
         self.sort_fireworks();
+    }
+
+    /// The next core amplitude of the dynamic and success schedules.
+    fn adapt_core(&self, improved: bool) -> f64 {
+        core_amplitude(
+            self.core_amp,
+            improved,
+            self.params.core_amplification,
+            self.params.core_reduction,
+            self.params.min_amplitude_final,
+            self.params.amplitude,
+        )
     }
 
     /// GFWA's guided spark of firework `i`, whose explosion sparks are
@@ -854,10 +924,35 @@ mod tests {
         assert!((geometric_min_amplitude(2.0, 0.0, 0.0) - 2.0).abs() < 1e-15);
         assert!(geometric_min_amplitude(2.0, 0.0, 1.0) < 1e-290);
         assert_eq!(geometric_min_amplitude(0.0, 0.0, 0.5), 0.0);
-        assert!((core_amplitude(1.0, true, 1e-3, 20.0) - 1.2).abs() < 1e-15);
-        assert!((core_amplitude(1.0, false, 1e-3, 20.0) - 0.9).abs() < 1e-15);
-        assert_eq!(core_amplitude(19.0, true, 1e-3, 20.0), 20.0);
-        assert_eq!(core_amplitude(1e-3, false, 1e-3, 20.0), 1e-3);
+        assert!((core_amplitude(1.0, true, 1.2, 0.9, 1e-3, 20.0) - 1.2).abs() < 1e-15);
+        assert!((core_amplitude(1.0, false, 1.2, 0.9, 1e-3, 20.0) - 0.9).abs() < 1e-15);
+        assert_eq!(core_amplitude(19.0, true, 1.2, 0.9, 1e-3, 20.0), 20.0);
+        assert_eq!(core_amplitude(1e-3, false, 1.2, 0.9, 1e-3, 20.0), 1e-3);
+    }
+
+    #[test]
+    fn the_success_schedule_follows_the_one_fifth_rule() {
+        assert!(!succeeded(2, 10, 0.2), "exactly 1/5 is not a success");
+        assert!(succeeded(3, 10, 0.2));
+        assert!(!succeeded(0, 0, 0.0), "no sparks, no success");
+        assert!(succeeded(1, 10, 0.0));
+        // One generation in which every spark beats the core (each
+        // evaluation is cheaper than the one before) amplifies by 1.2; one in
+        // which none does (each dearer) reduces by 0.8.
+        let b = Bounds::cube(4, -1.0, 1.0).unwrap();
+        for (sign, want) in [(-1.0, 1.2), (1.0, 0.8)] {
+            let mut o = Mlotfwa::new(b.clone(), MlotfwaParams::default()).unwrap();
+            assert_eq!(o.params().amplitude_schedule, AmplitudeSchedule::Success);
+            let count = std::cell::Cell::new(0.0);
+            let mut f = |_: &[f64]| {
+                count.set(count.get() + 1.0);
+                sign * count.get()
+            };
+            let mut rng = rng_from_seed(3);
+            o.solve(&mut f, &Limits::generations(1), &mut rng, None)
+                .unwrap();
+            assert!((o.core_amp - want).abs() < 1e-15, "{sign}: {}", o.core_amp);
+        }
     }
 
     #[test]
@@ -910,6 +1005,7 @@ mod tests {
             AmplitudeSchedule::Efwa,
             AmplitudeSchedule::Geometric,
             AmplitudeSchedule::Dynamic,
+            AmplitudeSchedule::Success,
         ] {
             for mutation in [
                 GaussianMutation::Scale,
