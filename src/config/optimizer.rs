@@ -52,11 +52,13 @@ pub struct OptimizerConfig {
     pub amplitude: f64,
     /// MLoTFWA minimum amplitude at the start of a solve (1.0, units of A).
     pub min_amplitude_init: f64,
-    /// MLoTFWA minimum amplitude at the end of a solve (1e-12, units of A; also the core amplitude's floor).
+    /// MLoTFWA minimum amplitude at the end of a solve (1e-12, units of A;
+    /// also the core amplitude's floor).
     pub min_amplitude_final: f64,
-    /// MLoTFWA Gaussian sparks in the first generation z_init (140, a count).
+    /// MLoTFWA Gaussian sparks in the first generation z_init (140; a
+    /// percentage of the explosion sparks, or a count, per `gaussian_as_percent`).
     pub gaussian_init: f64,
-    /// MLoTFWA Gaussian sparks in the last generation z_fin (70, a count).
+    /// MLoTFWA Gaussian sparks in the last generation z_fin (70; as z_init).
     pub gaussian_final: f64,
     /// MLoTFWA learning factor γ (0.4).
     pub learning_rate: f64,
@@ -67,8 +69,8 @@ pub struct OptimizerConfig {
     pub amplitude_schedule: AmplitudeSchedule,
     /// MLoTFWA Gaussian-spark form: `scale`, `toward_best` or `toward_best_line`.
     pub gaussian_mutation: GaussianMutation,
-    /// MLoTFWA with the dynamic schedule: largest amplitude as a multiple of
-    /// the core amplitude (`inf`: unbounded).
+    /// MLoTFWA with the dynamic or success schedule: largest amplitude as a
+    /// multiple of the core amplitude (`inf`: unbounded).
     pub amplitude_cap: f64,
     /// MLoTFWA with the success schedule: the share of the core firework's
     /// sparks that must beat it for its amplitude to grow (0.2).

@@ -102,8 +102,9 @@ pub struct MlotfwaParams {
     /// Add GFWA's guided spark to each firework's explosion (one evaluation
     /// per firework and generation; see [`GUIDE_FRACTION`]).
     pub guided_sparks: bool,
-    /// With [`AmplitudeSchedule::Dynamic`] or [`AmplitudeSchedule::Success`]: the largest amplitude of any
-    /// firework, as a multiple of the core amplitude (`inf`: Eq. 21 unbounded).
+    /// With [`AmplitudeSchedule::Dynamic`] or [`AmplitudeSchedule::Success`]:
+    /// the largest amplitude of any firework, as a multiple of the core
+    /// amplitude (`inf`: Eq. 21 unbounded).
     pub amplitude_cap: f64,
     /// With [`AmplitudeSchedule::Success`]: the share of the core firework's
     /// explosion sparks that must beat it for the core amplitude to grow
@@ -131,16 +132,18 @@ pub enum AmplitudeSchedule {
     Geometric,
     /// dynFWA's core amplitude: it starts at `min_amplitude_init`, is
     /// multiplied by `core_amplification` after a generation in which a spark
-    /// of the core firework beat it and by `core_reduction` otherwise, kept within
-    /// `[min_amplitude_final, amplitude]`, and is the floor of every firework.
+    /// of the core firework beat it and by `core_reduction` otherwise, kept
+    /// within `[min_amplitude_final, amplitude]`. It replaces the core
+    /// (best) firework's amplitude; the others keep Eq. 21 floored by EFWA's
+    /// schedule and capped at `amplitude_cap` times the core amplitude.
     Dynamic,
     /// A core amplitude adapted by the success rate of the core firework's
     /// explosion sparks (Rechenberg's 1/5 rule applied to dynFWA's core): it
     /// starts at `min_amplitude_init`, is multiplied by
     /// `core_amplification` after a generation in which more than
     /// `success_rate` of the core's sparks beat it and by `core_reduction`
-    /// otherwise, kept within
-    /// `[min_amplitude_final, amplitude]`, and is the floor of every firework.
+    /// otherwise, kept within `[min_amplitude_final, amplitude]`; the other
+    /// fireworks as with [`AmplitudeSchedule::Dynamic`].
     Success,
 }
 
