@@ -255,39 +255,29 @@ fn warm_start_is_used() {
 
 #[test]
 fn gaussian_percent_reading_runs_within_its_workspace() {
-    let cfg = OptimizerConfig {
-        gaussian_as_percent: true,
-        spark_max_fraction: 1.0,
-        ..OptimizerConfig::default()
-    };
-    let b = Bounds::cube(3, -1.0, 1.0).unwrap();
-    let mut o = build(Algorithm::Mlotfwa, b, &cfg).unwrap();
-    let r = o
-        .solve(
+    // Four generations on 3-D Sphere with z read one way or the other.
+    let solve = |percent: bool| {
+        let cfg = OptimizerConfig {
+            gaussian_as_percent: percent,
+            spark_max_fraction: 1.0,
+            ..OptimizerConfig::default()
+        };
+        let b = Bounds::cube(3, -1.0, 1.0).unwrap();
+        let mut o = build(Algorithm::Mlotfwa, b, &cfg).unwrap();
+        o.solve(
             &mut sphere,
             &Limits::generations(4),
             &mut rng_from_seed(2),
             None,
         )
-        .unwrap();
+        .unwrap()
+    };
+    let r = solve(true);
     assert_eq!(r.generations, 4);
     // With percentages the Gaussian sparks are fewer than the 140 → 70 counts.
     assert!(r.evaluations < 5 + 4 * (250 + 140 + 4));
     // The count reading spends them all: at least z_j = 140 → 70 per generation.
-    let count = OptimizerConfig {
-        gaussian_as_percent: false,
-        ..cfg
-    };
-    let b = Bounds::cube(3, -1.0, 1.0).unwrap();
-    let mut o = build(Algorithm::Mlotfwa, b, &count).unwrap();
-    let rc = o
-        .solve(
-            &mut sphere,
-            &Limits::generations(4),
-            &mut rng_from_seed(2),
-            None,
-        )
-        .unwrap();
+    let rc = solve(false);
     assert!(
         rc.evaluations >= 5 + 140 + 123 + 105 + 88,
         "{}",

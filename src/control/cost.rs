@@ -334,19 +334,7 @@ impl Problem {
                 } else if d < o.radius + ow {
                     t.j3 += 1.0 / (d2 * g2 + eps);
                 }
-                let closing = if d > 1e-9 {
-                    ((rate[0] - o.velocity[0]) * dx[0]
-                        + (rate[1] - o.velocity[1]) * dx[1]
-                        + (rate[2] - o.velocity[2]) * dx[2])
-                        / d
-                } else {
-                    0.0
-                };
-                let brake = if closing > 0.0 {
-                    closing * closing * inv2a
-                } else {
-                    0.0
-                };
+                let brake = braking_reserve(&rate, o.velocity, dx, d, inv2a);
                 let clearance = d - (o.radius + od + o.margin + brake);
                 if clearance < 0.0 {
                     t.violation -= clearance;
@@ -367,18 +355,7 @@ impl Problem {
                 } else if d < vw {
                     t.j3 += 1.0 / (d2 * g2 + eps);
                 }
-                let v = &n.velocities[j];
-                let closing = if d > 1e-9 {
-                    ((rate[0] - v[0]) * dx[0] + (rate[1] - v[1]) * dx[1] + (rate[2] - v[2]) * dx[2])
-                        / d
-                } else {
-                    0.0
-                };
-                let brake = if closing > 0.0 {
-                    closing * closing * inv2a
-                } else {
-                    0.0
-                };
+                let brake = braking_reserve(&rate, n.velocities[j], dx, d, inv2a);
                 let clearance = d - (vd + n.margin + brake);
                 if clearance < 0.0 {
                     t.violation -= clearance;
@@ -406,6 +383,28 @@ impl Problem {
             return f64::INFINITY;
         }
         self.terms_from(u, trig0).total(&self.weights)
+    }
+}
+
+/// The braking reserve `v_c² / (2a)` of the hard constraint (`inv2a` =
+/// 1/(2a)), `v_c` the closing speed of a vehicle with earth-frame velocity
+/// `rate[..3]` toward a body moving at `velocity`, `dx` (length `d`) from
+/// the vehicle to the body; 0 when they do not close. One function for
+/// obstacles and neighbouring vehicles alike.
+#[inline]
+fn braking_reserve(rate: &[f64], velocity: [f64; 3], dx: [f64; 3], d: f64, inv2a: f64) -> f64 {
+    let closing = if d > 1e-9 {
+        ((rate[0] - velocity[0]) * dx[0]
+            + (rate[1] - velocity[1]) * dx[1]
+            + (rate[2] - velocity[2]) * dx[2])
+            / d
+    } else {
+        0.0
+    };
+    if closing > 0.0 {
+        closing * closing * inv2a
+    } else {
+        0.0
     }
 }
 
