@@ -379,3 +379,147 @@ fn dropping_unreachable_neighbors_changes_no_cost_by_a_bit() {
     let after: Vec<u64> = plans.iter().map(|u| p.cost(u).to_bits()).collect();
     assert_eq!(before, after);
 }
+
+/// The obstacle and vehicle terms (J3, the constraint's violation, the band)
+/// as the plain formulas of the module documentation, a square root for
+/// every pair: the reference the cost's shortcut must match bit for bit.
+fn zone_terms_reference(p: &Problem, u: &[f64]) -> (f64, f64, f64) {
+    let w = &p.weights;
+    let [g1, g2, eps] = w.g;
+    let [od, ow] = w.obstacle_zones;
+    let [vd, vw] = w.vehicle_zones;
+    let [ob, vb] = w.bands;
+    let inv2a = 0.5 / w.braking_decel;
+    let brake = |rate: &[f64], v: [f64; 3], dx: [f64; 3], d: f64| {
+        let c = if d > 1e-9 {
+            ((rate[0] - v[0]) * dx[0] + (rate[1] - v[1]) * dx[1] + (rate[2] - v[2]) * dx[2]) / d
+        } else {
+            0.0
+        };
+        if c > 0.0 {
+            c * c * inv2a
+        } else {
+            0.0
+        }
+    };
+    let (mut j3, mut violation, mut barrier) = (0.0, 0.0, 0.0);
+    let mut s = p.start;
+    for j in 0..p.p {
+        let (rate, _) = p.model.step_excess(&mut s, &u[5 * j..5 * j + 5]);
+        let y = [
+            s.eta[0] + p.correction[0],
+            s.eta[1] + p.correction[1],
+            s.eta[2] + p.correction[2],
+        ];
+        let tj = p.model.dt * (j + 1) as f64;
+        for o in &p.obstacles {
+            let c = [
+                o.center[0] + o.velocity[0] * tj,
+                o.center[1] + o.velocity[1] * tj,
+                o.center[2] + o.velocity[2] * tj,
+            ];
+            let dx = [c[0] - y[0], c[1] - y[1], c[2] - y[2]];
+            let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+            let d = d2.sqrt();
+            if d < o.radius + od {
+                j3 += 1.0 / (d2 * g1 + eps);
+            } else if d < o.radius + ow {
+                j3 += 1.0 / (d2 * g2 + eps);
+            }
+            let clearance = d - (o.radius + od + o.margin + brake(&rate, o.velocity, dx, d));
+            if clearance < 0.0 {
+                violation -= clearance;
+            }
+            if clearance < ob {
+                let h = 1.0 - clearance / ob;
+                barrier += h * h;
+            }
+        }
+        for n in &p.neighbors {
+            let q = &n.positions[j];
+            let dx = [q[0] - y[0], q[1] - y[1], q[2] - y[2]];
+            let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+            let d = d2.sqrt();
+            if d < vd {
+                j3 += 1.0 / (d2 * g1 + eps);
+            } else if d < vw {
+                j3 += 1.0 / (d2 * g2 + eps);
+            }
+            let clearance = d - (vd + n.margin + brake(&rate, n.velocities[j], dx, d));
+            if clearance < 0.0 {
+                violation -= clearance;
+            }
+            if clearance < vb {
+                let h = 1.0 - clearance / vb;
+                barrier += n.band_weight * h * h;
+            }
+        }
+    }
+    (j3, violation, barrier)
+}
+
+#[test]
+fn the_zone_terms_skip_no_bit_of_the_plain_formulas() {
+    // obstacles and neighbours from inside the danger zone to beyond the
+    // warning zone, moving and still, some exactly on a zone's boundary
+    // (where a square-root shortcut could round the other way)
+    let mut p = problem();
+    p.weights.barrier_weight = 5.0;
+    p.p = 4;
+    p.start = VehicleState {
+        eta: [0.0, 0.0, -100.0, 0.05, 0.3],
+        nu: [1.2, 0.1, 0.0, 0.0, 0.05],
+    };
+    let mw = auv_formation::config::control::MAX_WINDOW;
+    for (k, x) in [12.0, 29.0, 30.0, 35.5, 41.0, 47.0, 59.9, 60.0, 66.0, 75.0]
+        .into_iter()
+        .enumerate()
+    {
+        let v = if k % 2 == 0 {
+            [0.0; 3]
+        } else {
+            [-0.5, 0.2, 0.1]
+        };
+        let a = 0.4 * k as f64;
+        p.obstacles.push(ObstacleTerm {
+            center: [x * a.cos(), x * a.sin(), -100.0 + (k as f64 - 5.0)],
+            velocity: v,
+            radius: 10.0,
+            margin: 0.25 * k as f64,
+        });
+    }
+    for (k, x) in [3.0, 5.0, 7.5, 10.0, 12.0, 16.0, 25.0]
+        .into_iter()
+        .enumerate()
+    {
+        let a = 1.0 + 0.7 * k as f64;
+        p.neighbors.push(NeighborTerm {
+            positions: [[x * a.cos(), x * a.sin(), -100.0];
+                auv_formation::config::control::MAX_WINDOW],
+            velocities: [[0.3 * (k as f64 - 3.0), 0.0, 0.0];
+                auv_formation::config::control::MAX_WINDOW],
+            margin: 1.0,
+            band_weight: if k == 0 { 0.0 } else { 1.0 },
+        });
+    }
+    assert_eq!(p.neighbors[0].positions.len(), mw);
+    let mut rng = auv_formation::optim::rng_from_seed(11);
+    let mut counted = [0usize; 3];
+    for _ in 0..500 {
+        let u: Vec<f64> = (0..20)
+            .map(|_| 0.8 * auv_formation::optim::common::unif(&mut rng) - 0.4)
+            .collect();
+        let t = p.terms(&u);
+        let (j3, violation, barrier) = zone_terms_reference(&p, &u);
+        assert_eq!(
+            (t.j3.to_bits(), t.violation.to_bits(), t.barrier.to_bits()),
+            (j3.to_bits(), violation.to_bits(), barrier.to_bits()),
+            "{u:?}"
+        );
+        counted[0] += usize::from(j3 > 0.0);
+        counted[1] += usize::from(violation > 0.0);
+        counted[2] += usize::from(barrier > 0.0);
+    }
+    // every kind of term was exercised
+    assert!(counted.iter().all(|&c| c > 0), "{counted:?}");
+}

@@ -328,6 +328,19 @@ impl Problem {
                 ];
                 let dx = [c[0] - y[0], c[1] - y[1], c[2] - y[2]];
                 let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+                // beyond `reach` neither the constraint nor the band can
+                // count (the closing speed is at most |rate − v|): only J3
+                // is left, and it needs no square root
+                let reach =
+                    o.radius + od + o.margin + closing_bound2(&rate, o.velocity) * inv2a + ob;
+                if certainly_beyond(d2, reach) {
+                    if within(d2, o.radius + od) {
+                        t.j3 += 1.0 / (d2 * g1 + eps);
+                    } else if within(d2, o.radius + ow) {
+                        t.j3 += 1.0 / (d2 * g2 + eps);
+                    }
+                    continue;
+                }
                 let d = d2.sqrt();
                 if d < o.radius + od {
                     t.j3 += 1.0 / (d2 * g1 + eps);
@@ -349,6 +362,15 @@ impl Problem {
                 let q = &n.positions[j];
                 let dx = [q[0] - y[0], q[1] - y[1], q[2] - y[2]];
                 let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+                let reach = vd + n.margin + closing_bound2(&rate, n.velocities[j]) * inv2a + vb;
+                if certainly_beyond(d2, reach) {
+                    if within(d2, vd) {
+                        t.j3 += 1.0 / (d2 * g1 + eps);
+                    } else if within(d2, vw) {
+                        t.j3 += 1.0 / (d2 * g2 + eps);
+                    }
+                    continue;
+                }
                 let d = d2.sqrt();
                 if d < vd {
                     t.j3 += 1.0 / (d2 * g1 + eps);
@@ -386,6 +408,46 @@ impl Problem {
     }
 }
 
+/// |rate[..3] − velocity|², the square of the largest closing speed a
+/// vehicle with earth-frame velocity `rate` can have towards a body moving
+/// at `velocity` (Cauchy–Schwarz): it bounds the braking reserve.
+#[inline]
+fn closing_bound2(rate: &[f64], velocity: [f64; 3]) -> f64 {
+    let e = [
+        rate[0] - velocity[0],
+        rate[1] - velocity[1],
+        rate[2] - velocity[2],
+    ];
+    e[0] * e[0] + e[1] * e[1] + e[2] * e[2]
+}
+
+/// Whether √`d2` is certainly at least `r` > 0, by a relative margin
+/// (10⁻⁹) far wider than any rounding of the terms that depend on it, so a
+/// `true` proves the band and the constraint add nothing. False for a NaN
+/// (the exact computation then decides).
+#[inline]
+fn certainly_beyond(d2: f64, r: f64) -> bool {
+    r > 0.0 && d2 >= r * r * (1.0 + 1e-9)
+}
+
+/// Exactly `d2.sqrt() < r`, with the square root taken only when `d2` lies
+/// within a relative 10⁻¹² of r² (the result is the same bits either way,
+/// NaN included: false).
+#[inline]
+fn within(d2: f64, r: f64) -> bool {
+    if r <= 0.0 {
+        return d2.sqrt() < r;
+    }
+    let r2 = r * r;
+    if d2 < r2 * (1.0 - 1e-12) {
+        true
+    } else if d2 > r2 * (1.0 + 1e-12) {
+        false
+    } else {
+        d2.sqrt() < r
+    }
+}
+
 /// The braking reserve `v_c² / (2a)` of the hard constraint (`inv2a` =
 /// 1/(2a)), `v_c` the closing speed of a vehicle with earth-frame velocity
 /// `rate[..3]` toward a body moving at `velocity`, `dx` (length `d`) from
@@ -414,5 +476,33 @@ impl crate::optim::Objective for Problem {
     fn eval(&mut self, x: &[f64]) -> f64 {
         let trig0 = self.start_trig();
         self.cost_from(x, &trig0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{certainly_beyond, within};
+
+    #[test]
+    fn within_is_the_square_root_comparison_at_every_ulp_near_the_boundary() {
+        for r in [1e-3f64, 0.7, 5.0, 30.0, 60.000000000001, 1234.5, 1e8] {
+            let r2 = r * r;
+            let mut d2 = r2;
+            for _ in 0..200 {
+                d2 = f64::from_bits(d2.to_bits() - 1);
+            }
+            for _ in 0..400 {
+                assert_eq!(within(d2, r), d2.sqrt() < r, "r {r} d2 {d2}");
+                assert!(!certainly_beyond(d2, r) || d2.sqrt() >= r * (1.0 + 4e-10));
+                d2 = f64::from_bits(d2.to_bits() + 1);
+            }
+            for d2 in [0.0, 0.5 * r2, 2.0 * r2, f64::INFINITY, f64::NAN] {
+                assert_eq!(within(d2, r), d2.sqrt() < r, "r {r} d2 {d2}");
+            }
+            assert!(certainly_beyond(r2 * 1.01, r) && !certainly_beyond(r2, r));
+        }
+        assert!(!within(0.0, 0.0) && !within(1.0, -1.0) && !within(1.0, f64::NAN));
+        assert!(!certainly_beyond(f64::NAN, 1.0) && !certainly_beyond(1.0, f64::NAN));
+        assert!(!certainly_beyond(1e9, -1.0));
     }
 }

@@ -84,7 +84,8 @@ pub struct DetourPlanner {
     cost: Vec<f64>,
     from: Vec<u16>,
     node_cost: Vec<f64>,
-    row: Vec<(f64, u16)>,
+    row_cost: Vec<f64>,
+    row_from: Vec<u16>,
 }
 
 /// Lattice: distance between stations along the line, m.
@@ -165,7 +166,8 @@ impl DetourPlanner {
             cost: Vec::new(),
             from: Vec::new(),
             node_cost: Vec::new(),
-            row: Vec::new(),
+            row_cost: Vec::new(),
+            row_from: Vec::new(),
         }
     }
 
@@ -458,12 +460,32 @@ impl DetourPlanner {
         let grid_a = |i: usize| (i as i32 - LAT_N) as f64 * LAT_STEP;
         let grid_b = |j: usize| (j as i32 - VERT_N) as f64 * VERT_STEP;
         let [a_start, b_start] = start;
+        // Nothing in view, the reference on the line and the previous plan
+        // on it: every term of a profile's cost is ≥ 0 and only the profile
+        // along the line costs 0 (cl, cv > 0), so it is the plan the dynamic
+        // programme below would return, point for point.
+        let on_line = self.prev_plan.iter().all(|p| p[1] == 0.0 && p[2] == 0.0);
+        if self.obs.is_empty()
+            && a_start == 0.0
+            && b_start == 0.0
+            && on_line
+            && cl > 0.0
+            && cv > 0.0
+        {
+            self.plan.push([s0, a_start, b_start]);
+            for k in 1..stations {
+                self.plan
+                    .push([s_of(k), grid_a(LAT_N as usize), grid_b(VERT_N as usize)]);
+            }
+            return;
+        }
         self.cost.clear();
         self.cost.resize(stations * nodes, f64::INFINITY);
         self.from.clear();
         self.from.resize(stations * nodes, 0);
         self.node_cost.resize(nodes, 0.0);
-        self.row.resize(nodes, (0.0, 0));
+        self.row_cost.resize(nodes, f64::INFINITY);
+        self.row_from.resize(nodes, 0);
         for k in 1..stations {
             let s = s_of(k);
             let ds = s - s_of(k - 1);
@@ -505,35 +527,58 @@ impl DetourPlanner {
                 continue;
             }
             // min-plus over the moves, one axis at a time (the move's cost is
-            // the sum of its lateral and vertical parts)
+            // the sum of its lateral and vertical parts); per (i, j) the
+            // candidates are tried in ascending order and a later one wins
+            // only when strictly cheaper, so ties keep the first
             let prev = &self.cost[(k - 1) * nodes..k * nodes];
             for i in 0..na {
-                for j in 0..nb {
-                    let mut best = (f64::INFINITY, 0u16);
-                    let lo = i.saturating_sub(LAT_MOVE);
-                    for pi in lo..=(i + LAT_MOVE).min(na - 1) {
-                        let c = prev[pi * nb + j] + cl * LAT_STEP * pi.abs_diff(i) as f64;
-                        if c < best.0 {
-                            best = (c, (pi * nb + j) as u16);
+                let rc = &mut self.row_cost[i * nb..(i + 1) * nb];
+                let ri = &mut self.row_from[i * nb..(i + 1) * nb];
+                rc.fill(f64::INFINITY);
+                ri.fill(0);
+                let lo = i.saturating_sub(LAT_MOVE);
+                for pi in lo..=(i + LAT_MOVE).min(na - 1) {
+                    let w = cl * LAT_STEP * pi.abs_diff(i) as f64;
+                    let src = &prev[pi * nb..(pi + 1) * nb];
+                    for (j, ((&p, c), q)) in
+                        src.iter().zip(rc.iter_mut()).zip(ri.iter_mut()).enumerate()
+                    {
+                        let v = p + w;
+                        if v < *c {
+                            *c = v;
+                            *q = (pi * nb + j) as u16;
                         }
                     }
-                    self.row[i * nb + j] = best;
                 }
             }
+            let (cost, from) = (
+                &mut self.cost[k * nodes..(k + 1) * nodes],
+                &mut self.from[k * nodes..(k + 1) * nodes],
+            );
             for i in 0..na {
-                for j in 0..nb {
-                    let mut best = (f64::INFINITY, 0u16);
-                    let lo = j.saturating_sub(VERT_MOVE);
-                    for pj in lo..=(j + VERT_MOVE).min(nb - 1) {
-                        let (c, q) = self.row[i * nb + pj];
-                        let c = c + cv * VERT_STEP * pj.abs_diff(j) as f64;
-                        if c < best.0 {
-                            best = (c, q);
+                let rc = &self.row_cost[i * nb..(i + 1) * nb];
+                let ri = &self.row_from[i * nb..(i + 1) * nb];
+                let bc = &mut cost[i * nb..(i + 1) * nb];
+                let bq = &mut from[i * nb..(i + 1) * nb];
+                bc.fill(f64::INFINITY);
+                bq.fill(0);
+                // pj = j + δ, δ ascending: for every j its candidates pj in
+                // ascending order
+                for delta in -(VERT_MOVE as isize)..=VERT_MOVE as isize {
+                    let w = cv * VERT_STEP * delta.unsigned_abs() as f64;
+                    let j_lo = (-delta).max(0) as usize;
+                    let j_hi = (nb as isize - delta).min(nb as isize) as usize;
+                    for j in j_lo..j_hi {
+                        let pj = (j as isize + delta) as usize;
+                        let v = rc[pj] + w;
+                        if v < bc[j] {
+                            bc[j] = v;
+                            bq[j] = ri[pj];
                         }
                     }
-                    let n = i * nb + j;
-                    self.cost[k * nodes + n] = best.0 + self.node_cost[n];
-                    self.from[k * nodes + n] = best.1;
+                }
+                for (c, &nc) in bc.iter_mut().zip(&self.node_cost[i * nb..(i + 1) * nb]) {
+                    *c += nc;
                 }
             }
         }
@@ -680,6 +725,33 @@ mod tests {
 #[cfg(test)]
 mod lattice_tests {
     use super::*;
+
+    #[test]
+    fn with_nothing_in_view_the_plan_is_the_one_the_programme_finds() {
+        // no zone, the reference on the line: the shortcut's plan
+        let mut quick = planner(300.0);
+        quick.update_from(12.0, [0.0; 3], &[]);
+        // a zone far beside the line makes the dynamic programme run, and
+        // its penalty reaches no grid point: the same plan, point for point
+        let far = DetourObstacle {
+            track: 1,
+            center: [100.0, 5000.0, -100.0],
+            clear: 30.0,
+        };
+        let mut full = planner(300.0);
+        full.update_from(12.0, [0.0; 3], &[far]);
+        assert_eq!(quick.lattice_plan(), full.lattice_plan());
+        assert_eq!(quick.lattice_plan().len(), 21);
+        assert!(quick
+            .lattice_plan()
+            .iter()
+            .all(|p| p[1] == 0.0 && p[2] == 0.0));
+        // displaced, the programme runs and brings the reference back
+        quick.update_from(20.0, [0.0, 12.0, 0.0], &[]);
+        let plan = quick.lattice_plan();
+        assert_eq!(plan[0][1].abs(), 12.0);
+        assert_eq!(plan.last().unwrap()[1], 0.0);
+    }
 
     #[test]
     fn a_huge_zone_beside_the_line_neither_overflows_nor_blocks() {
