@@ -86,6 +86,9 @@ pub struct DetourPlanner {
     node_cost: Vec<f64>,
     row_cost: Vec<f64>,
     row_from: Vec<u16>,
+    /// Tests only: always run the dynamic programme (no shortcut).
+    #[cfg(test)]
+    full_programme: bool,
 }
 
 /// Lattice: distance between stations along the line, m.
@@ -168,6 +171,8 @@ impl DetourPlanner {
             node_cost: Vec::new(),
             row_cost: Vec::new(),
             row_from: Vec::new(),
+            #[cfg(test)]
+            full_programme: false,
         }
     }
 
@@ -392,6 +397,25 @@ impl DetourPlanner {
     /// keeping out of the zones by its own constraint), so a zone beside the
     /// goal does not hold the reference off it.
     fn stamp_zones(&mut self, s: f64) {
+        let mut node_cost = std::mem::take(&mut self.node_cost);
+        self.blocked_points(s, |n, penalty| node_cost[n] += penalty);
+        self.node_cost = node_cost;
+    }
+
+    /// Whether a grown zone meets the formation's cross-section at station
+    /// `s` with the leader on the line (the grid's centre point): the same
+    /// test as [`DetourPlanner::stamp_zones`] makes for that point.
+    fn blocks_the_line(&self, s: f64) -> bool {
+        let centre = (LAT_N * (2 * VERT_N + 1) + VERT_N) as usize;
+        let mut hit = false;
+        self.blocked_points(s, |n, _| hit |= n == centre);
+        hit
+    }
+
+    /// Every grid point `n` (index `i·(2·VERT_N + 1) + j`) of station `s`
+    /// where the formation's cross-section meets a grown zone, with its
+    /// penalty, once per zone.
+    fn blocked_points(&self, s: f64, mut visit: impl FnMut(usize, f64)) {
         let shrink = ((self.length - s) / self.ramp).clamp(0.0, 1.0);
         let [fl, fr, fu, fd] = self.footprint.map(|f| f * shrink);
         let back = self.back * shrink;
@@ -427,8 +451,10 @@ impl DetourPlanner {
                     let db = (b - fd - bo).max(bo - (b + fu)).max(0.0);
                     let d2 = da * da + db * db;
                     if d2 < r2 {
-                        self.node_cost[i as usize * nb + j as usize] +=
-                            BLOCKED + BLOCKED_DEPTH * (rs - d2.sqrt());
+                        visit(
+                            i as usize * nb + j as usize,
+                            BLOCKED + BLOCKED_DEPTH * (rs - d2.sqrt()),
+                        );
                     }
                 }
             }
@@ -460,18 +486,25 @@ impl DetourPlanner {
         let grid_a = |i: usize| (i as i32 - LAT_N) as f64 * LAT_STEP;
         let grid_b = |j: usize| (j as i32 - VERT_N) as f64 * VERT_STEP;
         let [a_start, b_start] = start;
-        // Nothing in view, the reference on the line and the previous plan
-        // on it: every term of a profile's cost is ≥ 0 and only the profile
-        // along the line costs 0 (cl, cv > 0), so it is the plan the dynamic
-        // programme below would return, point for point.
-        let on_line = self.prev_plan.iter().all(|p| p[1] == 0.0 && p[2] == 0.0);
-        if self.obs.is_empty()
+        // The reference and the previous plan on the line, and no zone
+        // meeting the line at any station (the goal's station has no zone
+        // penalty): every term of a profile's cost is ≥ 0, the profile along
+        // the line costs exactly 0 and every other one more (cl, cv > 0), so
+        // it is the plan the dynamic programme below would return, point
+        // for point.
+        #[cfg(test)]
+        let shortcut = !self.full_programme;
+        #[cfg(not(test))]
+        let shortcut = true;
+        let on_line = shortcut
             && a_start == 0.0
             && b_start == 0.0
-            && on_line
             && cl > 0.0
             && cv > 0.0
-        {
+            && self.prev_plan.iter().all(|p| p[1] == 0.0 && p[2] == 0.0)
+            && (1..stations)
+                .all(|k| (k + 1 == stations && reaches_goal) || !self.blocks_the_line(s_of(k)));
+        if on_line {
             self.plan.push([s0, a_start, b_start]);
             for k in 1..stations {
                 self.plan
@@ -725,6 +758,53 @@ mod tests {
 #[cfg(test)]
 mod lattice_tests {
     use super::*;
+
+    #[test]
+    fn the_shortcut_returns_the_programmes_plan_point_for_point() {
+        // random zones near and far from the line, a leader advancing along
+        // it: every update with the shortcut allowed gives the plan of the
+        // full dynamic programme, bit for bit, and the shortcut is taken
+        let mut rng = crate::optim::rng_from_seed(5);
+        let mut u = || crate::optim::common::unif(&mut rng);
+        let mut taken = 0;
+        for _ in 0..40 {
+            let mut quick = planner(400.0);
+            let mut full = planner(400.0);
+            full.full_programme = true;
+            let zones: Vec<DetourObstacle> = (0..(u() * 4.0) as u32)
+                .map(|track| DetourObstacle {
+                    track,
+                    center: [
+                        400.0 * u(),
+                        (if u() < 0.5 { -1.0 } else { 1.0 }) * (20.0 + 100.0 * u()),
+                        -100.0 + 60.0 * (u() - 0.5),
+                    ],
+                    clear: 10.0 + 30.0 * u(),
+                })
+                .collect();
+            let mut s = 0.0;
+            while s < 400.0 {
+                let current = quick.offset(s);
+                assert_eq!(current, full.offset(s));
+                quick.update_from(s, current, &zones);
+                full.update_from(s, current, &zones);
+                assert_eq!(
+                    quick.lattice_plan(),
+                    full.lattice_plan(),
+                    "at {s}: {zones:?}"
+                );
+                taken += usize::from(
+                    current == [0.0; 3]
+                        && quick
+                            .lattice_plan()
+                            .iter()
+                            .all(|p| p[1] == 0.0 && p[2] == 0.0),
+                );
+                s += 13.0 + 10.0 * u();
+            }
+        }
+        assert!(taken > 50, "{taken}");
+    }
 
     #[test]
     fn with_nothing_in_view_the_plan_is_the_one_the_programme_finds() {
