@@ -27,6 +27,10 @@
 //!
 //! Evaluation is allocation-free: the problem holds fixed-size arrays and
 //! vectors whose capacity is reserved once.
+//! A body certainly beyond the reach of the band and the constraint (its
+//! distance bounded through d² with the largest possible braking reserve)
+//! costs no square root: only J3 can count there, and it compares d² with
+//! the zone radii. The results are the same bits as the plain formulas.
 
 use super::model::{wrap_angle, Model, VehicleState};
 use crate::config::control::MAX_WINDOW;

@@ -37,6 +37,11 @@
 //! the leader's point over the last `detour_ramp` metres, and the goal's
 //! station carries no zone penalty, so the reference always ends at the goal
 //! (the MPC's constraints keep the vehicles out of a zone that covers it).
+//!
+//! The programme is skipped when its answer is known: with the reference
+//! and the previous plan on the line and no grown zone meeting the line at
+//! any station, every profile but the line's costs more than 0, so the plan
+//! is the line itself (the same plan, bit for bit).
 
 /// One displacement of the reference.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -811,15 +816,21 @@ mod lattice_tests {
         // no zone, the reference on the line: the shortcut's plan
         let mut quick = planner(300.0);
         quick.update_from(12.0, [0.0; 3], &[]);
-        // a zone far beside the line makes the dynamic programme run, and
-        // its penalty reaches no grid point: the same plan, point for point
+        // the full dynamic programme, with nothing in view and with a zone
+        // far beside the line (its penalty reaches no grid point): the same
+        // plan, point for point
+        let mut full = planner(300.0);
+        full.full_programme = true;
+        full.update_from(12.0, [0.0; 3], &[]);
+        let mut beside = planner(300.0);
+        beside.full_programme = true;
         let far = DetourObstacle {
             track: 1,
             center: [100.0, 5000.0, -100.0],
             clear: 30.0,
         };
-        let mut full = planner(300.0);
-        full.update_from(12.0, [0.0; 3], &[far]);
+        beside.update_from(12.0, [0.0; 3], &[far]);
+        assert_eq!(full.lattice_plan(), beside.lattice_plan());
         assert_eq!(quick.lattice_plan(), full.lattice_plan());
         assert_eq!(quick.lattice_plan().len(), 21);
         assert!(quick
