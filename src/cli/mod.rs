@@ -87,7 +87,7 @@ pub enum Command {
     Experiment(experiment::ExperimentArgs),
     /// Fly many random feasible scenarios (safety campaign); writes
     /// DIR/campaign.csv, DIR/summary.md, DIR/summary.json and
-    /// DIR/failures/<id>.toml.
+    /// `DIR/failures/<id>.toml`.
     Campaign(campaign::CampaignArgs),
 }
 

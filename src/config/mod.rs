@@ -4,7 +4,7 @@
 //! Section 4.1; SPEC §1–3) and validated on load.
 //!
 //! Unknown keys are rejected, and every invalid value produces an
-//! [`Error::Config`](crate::Error::Config) naming the field by its dotted path
+//! [`Error::Config`] naming the field by its dotted path
 //! (`vehicles[2].position`, `obstacles[0].radius`, …) and the reason.
 //! Conventions: earth frame x east/forward, y, z **up** (depth is negative, as
 //! in the paper's Table 3); angles in the file are in degrees (`_deg`
