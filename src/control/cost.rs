@@ -27,10 +27,10 @@
 //!
 //! Evaluation is allocation-free: the problem holds fixed-size arrays and
 //! vectors whose capacity is reserved once.
-//! A body certainly beyond the reach of the band and the constraint (its
-//! distance bounded through d² with the largest possible braking reserve)
-//! costs no square root: only J3 can count there, and it compares d² with
-//! the zone radii. The results are the same bits as the plain formulas.
+//! J3 compares d² with the zone radii, and a body certainly beyond the
+//! reach of the band and the constraint (its distance bounded through d²
+//! with the largest possible braking reserve) costs no square root. The
+//! results are the same bits as the plain formulas.
 
 use super::model::{wrap_angle, Model, VehicleState};
 use crate::config::control::MAX_WINDOW;
@@ -332,25 +332,16 @@ impl Problem {
                 ];
                 let dx = [c[0] - y[0], c[1] - y[1], c[2] - y[2]];
                 let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+                t.j3 += kappa(d2, o.radius + od, o.radius + ow, [g1, g2, eps]);
                 // beyond `reach` neither the constraint nor the band can
-                // count (the closing speed is at most |rate − v|): only J3
-                // is left, and it needs no square root
+                // count (the closing speed is at most |rate − v|), and no
+                // square root is needed
                 let reach =
                     o.radius + od + o.margin + closing_bound2(&rate, o.velocity) * inv2a + ob;
                 if certainly_beyond(d2, reach) {
-                    if within(d2, o.radius + od) {
-                        t.j3 += 1.0 / (d2 * g1 + eps);
-                    } else if within(d2, o.radius + ow) {
-                        t.j3 += 1.0 / (d2 * g2 + eps);
-                    }
                     continue;
                 }
                 let d = d2.sqrt();
-                if d < o.radius + od {
-                    t.j3 += 1.0 / (d2 * g1 + eps);
-                } else if d < o.radius + ow {
-                    t.j3 += 1.0 / (d2 * g2 + eps);
-                }
                 let brake = braking_reserve(&rate, o.velocity, dx, d, inv2a);
                 let clearance = d - (o.radius + od + o.margin + brake);
                 if clearance < 0.0 {
@@ -366,21 +357,12 @@ impl Problem {
                 let q = &n.positions[j];
                 let dx = [q[0] - y[0], q[1] - y[1], q[2] - y[2]];
                 let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+                t.j3 += kappa(d2, vd, vw, [g1, g2, eps]);
                 let reach = vd + n.margin + closing_bound2(&rate, n.velocities[j]) * inv2a + vb;
                 if certainly_beyond(d2, reach) {
-                    if within(d2, vd) {
-                        t.j3 += 1.0 / (d2 * g1 + eps);
-                    } else if within(d2, vw) {
-                        t.j3 += 1.0 / (d2 * g2 + eps);
-                    }
                     continue;
                 }
                 let d = d2.sqrt();
-                if d < vd {
-                    t.j3 += 1.0 / (d2 * g1 + eps);
-                } else if d < vw {
-                    t.j3 += 1.0 / (d2 * g2 + eps);
-                }
                 let brake = braking_reserve(&rate, n.velocities[j], dx, d, inv2a);
                 let clearance = d - (vd + n.margin + brake);
                 if clearance < 0.0 {
@@ -409,6 +391,23 @@ impl Problem {
             return f64::INFINITY;
         }
         self.terms_from(u, trig0).total(&self.weights)
+    }
+}
+
+/// The paper's κ of J3 at squared distance `d2` from a body with danger
+/// radius `danger` and warning radius `warning`: 1/(d² g1 + ε) inside the
+/// danger zone, 1/(d² g2 + ε) inside the warning zone, 0 outside (`g` =
+/// [g1, g2, ε]). One function for obstacles and vehicles; the zone tests
+/// are [`within`], so no square root is taken away from the boundaries.
+#[inline]
+fn kappa(d2: f64, danger: f64, warning: f64, g: [f64; 3]) -> f64 {
+    let [g1, g2, eps] = g;
+    if within(d2, danger) {
+        1.0 / (d2 * g1 + eps)
+    } else if within(d2, warning) {
+        1.0 / (d2 * g2 + eps)
+    } else {
+        0.0
     }
 }
 
