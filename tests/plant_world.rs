@@ -136,3 +136,59 @@ fn same_seed_same_csv_other_seed_different() {
     // 61 instants × 5 vehicles + header
     assert_eq!(text.lines().count(), 61 * 5 + 1);
 }
+
+#[test]
+fn random_walks_keep_clear_of_the_goal() {
+    // Every obstacle starts beside the goal heading straight for it, with a
+    // lively walk; the keep-out must turn each one back, while the walk
+    // without it drives into the goal.
+    let world_with = |clearance: f64| {
+        let mut s = world(5);
+        s.goal.obstacle_clearance = clearance;
+        let g = s.goal.position;
+        for (k, o) in s.obstacles.iter_mut().enumerate() {
+            let a = k as f64 * 1.7;
+            let d = o.radius + 30.0;
+            o.center = [g[0] + d * a.cos(), g[1] + d * a.sin(), g[2]];
+            o.velocity = [-0.29 * a.cos(), -0.29 * a.sin(), 0.0];
+            o.accel_std = 0.05;
+        }
+        s
+    };
+    let (s, s0) = (world_with(25.0), world_with(0.0));
+    let g = s.goal.position;
+    let mut kept = Ocean::new(&s).unwrap();
+    let mut free = Ocean::new(&s0).unwrap();
+    let h = s.simulation.plant_step;
+    let mut diverged = vec![false; s.obstacles.len()];
+    let mut nearest_free = f64::INFINITY;
+    for _ in 0..2000 {
+        kept.advance(0.5).unwrap();
+        free.advance(0.5).unwrap();
+        for (k, (a, b)) in kept.obstacles().iter().zip(free.obstacles()).enumerate() {
+            let d = (a.center[0] - g[0]).hypot(a.center[1] - g[1]);
+            // one node's travel inward at most before it turns
+            assert!(
+                d >= a.radius + 25.0 - 0.3 * h - 1e-9,
+                "obstacle {k} at {d} m from the goal's line"
+            );
+            assert!(a.velocity[0].hypot(a.velocity[1]) <= 0.3 + 1e-12);
+            assert!(a.velocity[2].abs() <= 0.03 + 1e-12);
+            let db = (b.center[0] - g[0]).hypot(b.center[1] - g[1]) - b.radius;
+            nearest_free = nearest_free.min(db);
+            // the walk is turned (no extra draw: identical until it is)
+            if a != b {
+                diverged[k] = true;
+            }
+        }
+    }
+    assert!(diverged.iter().all(|&d| d), "every walk should have turned");
+    assert!(
+        nearest_free < 5.0,
+        "without the keep-out they reach the goal: {nearest_free}"
+    );
+    // a negative clearance is refused
+    let mut bad = world(5);
+    bad.goal.obstacle_clearance = -1.0;
+    assert!(bad.validate().is_err());
+}

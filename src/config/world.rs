@@ -68,6 +68,16 @@ pub struct GoalConfig {
     pub position: [f64; 3],
     /// The goal counts as reached within this distance, m.
     pub tolerance: f64,
+    /// Clearance the random walks keep between every obstacle's surface and
+    /// the goal's vertical line, m (0: none). An obstacle whose horizontal
+    /// distance to the goal is below `radius + obstacle_clearance` has the
+    /// inward part of its horizontal velocity mirrored outward, so a drifting
+    /// obstacle cannot come to cover the goal and make it unreachable without
+    /// entering its danger zone. Default 25 m: the paper's 20 m danger zone
+    /// plus 5 m, so the goal always lies at least 5 m outside every danger
+    /// zone (the paper's O3 starts 30 m off). Static and constant-velocity
+    /// obstacles move as configured.
+    pub obstacle_clearance: f64,
 }
 
 impl Default for GoalConfig {
@@ -75,6 +85,7 @@ impl Default for GoalConfig {
         GoalConfig {
             position: [250.0, 0.0, -100.0],
             tolerance: 2.0,
+            obstacle_clearance: 25.0,
         }
     }
 }
@@ -87,6 +98,8 @@ impl GoalConfig {
     pub fn validate(&self) -> Result<()> {
         vec3("goal.position", self.position)?;
         self.tolerance.positive("goal.tolerance")?;
+        self.obstacle_clearance
+            .non_negative("goal.obstacle_clearance")?;
         Ok(())
     }
 }

@@ -232,6 +232,7 @@ impl Ocean {
                     h,
                     rng_from_seed(stream_seed(seed, STREAM_OBSTACLE_BASE + i as u64)),
                 )
+                .keeping_clear_of(scenario.goal.position, scenario.goal.obstacle_clearance)
             })
             .collect();
         let obstacle_states = obstacles.iter().map(|o| o.state().clone()).collect();

@@ -13,6 +13,14 @@
 //! steps. Obstacles pass through each other and through vehicles (they are
 //! ground truth for sonar and metrics, not bodies).
 //!
+//! Keep-out (`goal.obstacle_clearance`): a random walk whose centre lies
+//! horizontally closer than `radius + clearance` to the goal has the inward
+//! part of the new node's horizontal velocity mirrored outward (speed and the
+//! vertical component unchanged, no extra random draw, so a walk that never
+//! comes near the goal is bit for bit the unbounded one). Between two nodes
+//! the centre can cross the keep-out circle by at most one node's travel
+//! inward (v_max·h, 1.5 cm with the paper's values) before it turns.
+//!
 //! ## References
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698, Table 4 and §4.1.
 
@@ -45,6 +53,10 @@ pub struct Obstacle {
     max_h: f64,
     max_v: f64,
     sigma: f64,
+    /// Horizontal keep-out: the goal's (x, y) and the smallest horizontal
+    /// centre distance, `radius + clearance`.
+    #[serde(default)]
+    keep_out: Option<([f64; 2], f64)>,
     rng: Rng,
     state: ObstacleState,
 }
@@ -64,6 +76,7 @@ impl Obstacle {
             max_h: cfg.max_horizontal_speed,
             max_v: cfg.max_vertical_speed,
             sigma: cfg.accel_std,
+            keep_out: None,
             rng,
             state: ObstacleState {
                 center: cfg.center,
@@ -73,6 +86,39 @@ impl Obstacle {
         };
         o.draw_next();
         o
+    }
+
+    /// Keep a random walk's surface at least `clearance` m from the vertical
+    /// line through `point` (see the module docs); `clearance = 0` and the
+    /// other motions leave the obstacle as it is. Applies from the velocity
+    /// already drawn for the next node on.
+    pub fn keeping_clear_of(mut self, point: [f64; 3], clearance: f64) -> Self {
+        if self.motion == ObstacleMotion::RandomWalk && clearance > 0.0 {
+            self.keep_out = Some(([point[0], point[1]], self.state.radius + clearance));
+            let mut v = self.v[1];
+            self.turn_away(&mut v);
+            self.v[1] = v;
+        }
+        self
+    }
+
+    /// Mirror the inward horizontal part of `v` outward while the centre is
+    /// inside the keep-out circle.
+    fn turn_away(&self, v: &mut [f64; 3]) {
+        let Some((c, min)) = self.keep_out else {
+            return;
+        };
+        let r = [self.p0[0] - c[0], self.p0[1] - c[1]];
+        let d = r[0].hypot(r[1]);
+        if d >= min || d == 0.0 {
+            return;
+        }
+        let n = [r[0] / d, r[1] / d];
+        let vr = v[0] * n[0] + v[1] * n[1];
+        if vr < 0.0 {
+            v[0] -= 2.0 * vr * n[0];
+            v[1] -= 2.0 * vr * n[1];
+        }
     }
 
     /// The state as of the last [`Obstacle::set_offset`].
@@ -131,6 +177,7 @@ impl Obstacle {
             v[1] *= f;
         }
         v[2] = v[2].clamp(-self.max_v, self.max_v);
+        self.turn_away(&mut v);
         self.v[1] = v;
     }
 }
