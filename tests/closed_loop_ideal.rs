@@ -2,7 +2,8 @@
 //! formation converges, an obstacle on the path is avoided, stale broadcasts
 //! are handled safely, runs are deterministic and threads do not change
 //! results, the leader sweeps its heading (near the goal, at departure,
-//! while a track is lost beyond its cap), and its reference changes depth
+//! while a track is lost beyond its cap; held to what the sway limit allows
+//! with `scan_sway_fraction`), and its reference changes depth
 //! no faster than `detour_vertical_rate`.
 
 use auv_formation::config::{ObstacleConfig, Scenario};
@@ -221,6 +222,27 @@ fn leader_sweeps_its_heading_over_the_first_stretch() {
         lo > -5.0 && hi < 5.0,
         "without it the leader looks along the line, yaw {lo:.1}..{hi:.1}°"
     );
+}
+
+#[test]
+fn the_sweep_is_held_to_what_the_sway_limit_allows() {
+    // the departure sweep of the test above, with the reference at 1 m/s and
+    // the leader's sway limit 0.8 m/s: a fraction of 0.5 allows
+    // asin(0.4 / 1.0) = 23.6° aside instead of the 45° half-width
+    let mut s = short_open_water();
+    s.goal.position = [400.0, 0.0, -100.0];
+    s.simulation.duration = 100.0;
+    s.controller.scan_sway_fraction = 0.5;
+    let out = fly_recording(&s);
+    let (lo, hi) = leader_yaw_range(&out);
+    assert!(
+        lo < -15.0 && hi > 15.0 && lo > -28.0 && hi < 28.0,
+        "a sweep within about ±23.6° expected, yaw spanned {lo:.1}..{hi:.1}°"
+    );
+    assert_eq!(out.summary.danger_entries, 0, "{:?}", out.summary);
+    let mut bad = s.clone();
+    bad.controller.scan_sway_fraction = -0.1;
+    assert!(bad.validate().is_err());
 }
 
 /// The leader's yaw range (degrees) over the records with `from <= t < to`.

@@ -37,10 +37,12 @@ fn the_unmutated_file_is_the_paper_scenario() {
 #[test]
 fn mutations_reach_validation() {
     // the mutator is useful only if many mutants are valid TOML that then
-    // passes or fails validation, rather than all failing on syntax
+    // passes or fails validation, rather than all failing on syntax; about a
+    // third are (33.8 % of 5,000 on this file), so 1,000 mutants put the
+    // bound of 27 % more than 4 standard deviations below the expected count
     let (mut toml_ok, mut valid) = (0, 0);
     let mut x = 0x2545_f491_4f6c_dd1du64;
-    for _ in 0..200 {
+    for _ in 0..1000 {
         let data: Vec<u8> = (0..32)
             .map(|_| {
                 x ^= x << 13;
@@ -55,7 +57,10 @@ fn mutations_reach_validation() {
             valid += usize::from(toml_mutate::parse(&text).is_some());
         }
     }
-    assert!(toml_ok > 60, "only {toml_ok} of 200 mutants are valid TOML");
+    assert!(
+        toml_ok > 270,
+        "only {toml_ok} of 1000 mutants are valid TOML"
+    );
     assert!(
         valid < toml_ok,
         "no mutant fails validation ({valid} of {toml_ok})"

@@ -142,6 +142,11 @@ pub struct ControlConfig {
     /// Peak yaw rate of the sweep, degrees per second (the yaw-rate limit of
     /// Table 5 is 20).
     pub scan_rate_deg: f64,
+    /// While the reference moves faster than this fraction of the sway
+    /// limit, the sweep's half-width is capped at asin(fraction · sway
+    /// limit / speed), so the leader can look aside and still keep up with
+    /// its reference (0: no cap).
+    pub scan_sway_fraction: f64,
     /// Fastest change of the leader's reference displacement across the
     /// line (horizontally), m/s.
     pub detour_rate: f64,
@@ -256,6 +261,7 @@ impl Default for ControlConfig {
             scan_amplitude_deg: 45.0,
             scan_hold_amplitude_deg: 180.0,
             scan_rate_deg: 6.0,
+            scan_sway_fraction: 0.0,
             detour_rate: 1.2,
             detour_vertical_rate: 0.5,
             obstacle_margin: 3.0,
@@ -383,6 +389,8 @@ impl ControlConfig {
             }
         }
         self.scan_rate_deg.positive("controller.scan_rate_deg")?;
+        self.scan_sway_fraction
+            .non_negative("controller.scan_sway_fraction")?;
         self.track_inflation_rate
             .non_negative("controller.track_inflation_rate")?;
         self.track_inflation_max

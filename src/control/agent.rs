@@ -858,8 +858,19 @@ impl Agent {
                     } else {
                         self.path_yaw
                     };
-                    let sweep =
+                    let mut sweep =
                         self.scan_amp * (self.scan_phase + scan_speed * dt * (j + 1) as f64).sin();
+                    if cfg.scan_sway_fraction > 0.0 {
+                        // looking aside needs sway: hold the sweep to what
+                        // the sway limit allows at the reference's speed
+                        let hs = vel[0].hypot(vel[1]);
+                        let vs = cfg.scan_sway_fraction
+                            * self.model.nu_max[1].min(-self.model.nu_min[1]);
+                        if hs > vs && vs > 0.0 {
+                            let cap = (vs / hs).asin();
+                            sweep = sweep.clamp(-cap, cap);
+                        }
+                    }
                     prob.ref_att[j] = [0.0, yaw + sweep];
                 }
             }
