@@ -162,6 +162,8 @@ fn leader_sweeps_its_heading_near_the_goal_and_still_arrives() {
     let mut s = short_open_water();
     s.goal.position = [60.0, 0.0, -100.0];
     s.simulation.duration = 120.0;
+    // the full half-width, not held to the sway limit (tested below)
+    s.controller.scan_sway_fraction = 0.0;
     // the whole 60 m path lies within the default scan distance
     let on = fly_recording(&s);
     let (lo, hi) = leader_yaw_range(&on);
@@ -207,6 +209,7 @@ fn leader_sweeps_its_heading_over_the_first_stretch() {
     let mut s = short_open_water();
     s.goal.position = [400.0, 0.0, -100.0];
     s.simulation.duration = 100.0;
+    s.controller.scan_sway_fraction = 0.0;
     let on = fly_recording(&s);
     let (lo, hi) = leader_yaw_range(&on);
     assert!(

@@ -145,7 +145,9 @@ pub struct ControlConfig {
     /// While the reference moves faster than this fraction of the sway
     /// limit, the sweep's half-width is capped at asin(fraction · sway
     /// limit / speed), so the leader can look aside and still keep up with
-    /// its reference (0: no cap).
+    /// its reference (0: no cap). Default 0.5: with the leader's 0.8 m/s
+    /// sway limit, ±23.6° at the nominal 1 m/s, ±14.9° at the 1.56 m/s of a
+    /// lateral detour, the full half-width while holding at the goal.
     pub scan_sway_fraction: f64,
     /// Fastest change of the leader's reference displacement across the
     /// line (horizontally), m/s.
@@ -261,7 +263,7 @@ impl Default for ControlConfig {
             scan_amplitude_deg: 45.0,
             scan_hold_amplitude_deg: 180.0,
             scan_rate_deg: 6.0,
-            scan_sway_fraction: 0.0,
+            scan_sway_fraction: 0.5,
             detour_rate: 1.2,
             detour_vertical_rate: 0.5,
             obstacle_margin: 3.0,
