@@ -128,8 +128,14 @@ fn ziggurat() -> &'static Ziggurat {
 /// multiplication and a comparison, inlined).
 #[inline(always)]
 pub fn normal(rng: &mut Rng) -> f64 {
+    normal_from(ziggurat(), rng)
+}
+
+/// [`normal`] with the table already fetched, for loops that draw many
+/// (the same values, without the table's initialisation check per draw).
+#[inline(always)]
+fn normal_from(z: &'static Ziggurat, rng: &mut Rng) -> f64 {
     use rand::Rng as _;
-    let z = ziggurat();
     let bits = rng.next_u64();
     let i = (bits & 0xff) as usize;
     // 52 high bits → u in [−1, 1).
@@ -189,9 +195,10 @@ pub fn index(rng: &mut Rng, n: usize) -> usize {
 /// separate dependency-free loop that the processor can pipeline).
 #[inline]
 pub fn levy_fill(rng: &mut Rng, sigma: f64, steps: &mut [f64], scratch: &mut [f64]) {
+    let z = ziggurat();
     for (s, t) in steps.iter_mut().zip(scratch.iter_mut()) {
-        let ra = normal(rng);
-        let rb = normal(rng);
+        let ra = normal_from(z, rng);
+        let rb = normal_from(z, rng);
         *s = 0.01 * ra * sigma;
         *t = rb * rb;
     }
