@@ -203,13 +203,19 @@ fn leader_sweeps_its_heading_near_the_goal_and_still_arrives() {
     assert!(out.summary.goal_reached, "{:?}", out.summary);
 }
 
-#[test]
-fn leader_sweeps_its_heading_over_the_first_stretch() {
-    // a long path: 100 s cover the departure's 80 m, far from the goal
+/// A long path whose first 100 s cover the departure's 80 m, far from the
+/// goal, with the sweep held to `sway_fraction` of the sway limit.
+fn departure_stretch(sway_fraction: f64) -> Scenario {
     let mut s = short_open_water();
     s.goal.position = [400.0, 0.0, -100.0];
     s.simulation.duration = 100.0;
-    s.controller.scan_sway_fraction = 0.0;
+    s.controller.scan_sway_fraction = sway_fraction;
+    s
+}
+
+#[test]
+fn leader_sweeps_its_heading_over_the_first_stretch() {
+    let s = departure_stretch(0.0);
     let on = fly_recording(&s);
     let (lo, hi) = leader_yaw_range(&on);
     assert!(
@@ -232,10 +238,7 @@ fn the_sweep_is_held_to_what_the_sway_limit_allows() {
     // the departure sweep of the test above, with the reference at 1 m/s and
     // the leader's sway limit 0.8 m/s: a fraction of 0.5 allows
     // asin(0.4 / 1.0) = 23.6° aside instead of the 45° half-width
-    let mut s = short_open_water();
-    s.goal.position = [400.0, 0.0, -100.0];
-    s.simulation.duration = 100.0;
-    s.controller.scan_sway_fraction = 0.5;
+    let s = departure_stretch(0.5);
     let out = fly_recording(&s);
     let (lo, hi) = leader_yaw_range(&out);
     assert!(

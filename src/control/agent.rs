@@ -834,6 +834,10 @@ impl Agent {
                 } else {
                     self.scan_phase = 0.0;
                 }
+                // looking aside needs sway: the sweep is held to what the
+                // sway limit allows at the reference's speed (0: not held)
+                let sway_allowed =
+                    cfg.scan_sway_fraction * self.model.nu_max[1].min(-self.model.nu_min[1]);
                 let mut prev = self.displacement;
                 for j in 0..p {
                     let s = self.s_ref + cfg.nominal_speed * dt * (j + 1) as f64;
@@ -860,16 +864,10 @@ impl Agent {
                     };
                     let mut sweep =
                         self.scan_amp * (self.scan_phase + scan_speed * dt * (j + 1) as f64).sin();
-                    if cfg.scan_sway_fraction > 0.0 {
-                        // looking aside needs sway: hold the sweep to what
-                        // the sway limit allows at the reference's speed
-                        let hs = vel[0].hypot(vel[1]);
-                        let vs = cfg.scan_sway_fraction
-                            * self.model.nu_max[1].min(-self.model.nu_min[1]);
-                        if hs > vs && vs > 0.0 {
-                            let cap = (vs / hs).asin();
-                            sweep = sweep.clamp(-cap, cap);
-                        }
+                    let hs = vel[0].hypot(vel[1]);
+                    if sway_allowed > 0.0 && hs > sway_allowed {
+                        let cap = (sway_allowed / hs).asin();
+                        sweep = sweep.clamp(-cap, cap);
                     }
                     prob.ref_att[j] = [0.0, yaw + sweep];
                 }
