@@ -3,8 +3,10 @@
 //! are handled safely, runs are deterministic and threads do not change
 //! results, the leader sweeps its heading (near the goal, at departure,
 //! while a track is lost beyond its cap; held to what the sway limit allows
-//! with `scan_sway_fraction`), and its reference changes depth
-//! no faster than `detour_vertical_rate`.
+//! with `scan_sway_fraction`) when its sonar head is fixed and not when it
+//! pans, its reference changes depth no faster than `detour_vertical_rate`,
+//! follows its planned detour even while the leader keeps up with it, and
+//! its heading looks ahead along it.
 
 use auv_formation::config::{ObstacleConfig, Scenario};
 use auv_formation::control::closed_loop::{
@@ -162,6 +164,8 @@ fn leader_sweeps_its_heading_near_the_goal_and_still_arrives() {
     let mut s = short_open_water();
     s.goal.position = [60.0, 0.0, -100.0];
     s.simulation.duration = 120.0;
+    // the hull sweeps for a sonar head fixed to it
+    s.sonar.pan_amplitude_deg = 0.0;
     // the full half-width, not held to the sway limit (tested below)
     s.controller.scan_sway_fraction = 0.0;
     // the whole 60 m path lies within the default scan distance
@@ -209,6 +213,10 @@ fn departure_stretch(sway_fraction: f64) -> Scenario {
     let mut s = short_open_water();
     s.goal.position = [400.0, 0.0, -100.0];
     s.simulation.duration = 100.0;
+    s.sonar.pan_amplitude_deg = 0.0;
+    // the yaw weight the sweep was set up with: the default 500 is chosen
+    // for a panning head, and the hull then follows a sweep less far
+    s.controller.attitude_weight = [2000.0, 2000.0];
     s.controller.scan_sway_fraction = sway_fraction;
     s
 }
@@ -279,6 +287,7 @@ fn leader_sweeps_its_heading_while_a_track_is_lost_beyond_the_cap() {
     s.simulation.duration = 210.0;
     s.controller.scan_departure_distance = 0.0;
     s.controller.scan_distance = 0.0;
+    s.sonar.pan_amplitude_deg = 0.0;
     let fly_seen = |s: &Scenario| {
         let mut f = build_formation(s, 3).unwrap();
         let mut w = IdealWorld::new(s, [0.0; 3]);
@@ -320,6 +329,23 @@ fn leader_sweeps_its_heading_while_a_track_is_lost_beyond_the_cap() {
         "without it the leader looks along the line, yaw {lo:.1}..{hi:.1}°"
     );
     assert!(seen < 150.0, "and never sees the obstacle again ({seen} s)");
+
+    // a panning head keeps the obstacle in view until the leader has passed
+    // it, with the hull along the line all the way
+    let mut pan = off.clone();
+    pan.sonar.pan_amplitude_deg = 90.0;
+    pan.controller.scan_lost_distance = 80.0;
+    let (out, seen) = fly_seen(&pan);
+    assert_eq!(out.summary.danger_entries, 0, "{:?}", out.summary);
+    let (lo, hi) = leader_yaw_range(&out);
+    assert!(
+        lo > -1.0 && hi < 1.0,
+        "with a panning head the hull does not sweep, yaw {lo:.1}..{hi:.1}°"
+    );
+    assert!(
+        seen > 200.0,
+        "the head sees the obstacle beside the line ({seen} s)"
+    );
 }
 
 #[test]
@@ -358,4 +384,94 @@ fn the_leaders_reference_changes_depth_no_faster_than_the_vertical_rate() {
     }
     // the way round was taken over the obstacle (not vacuous)
     assert!(climb > 8.0, "largest depth displacement {climb} m");
+}
+
+/// The leader's hull heading against the direction its reference moves in,
+/// degrees: (largest difference, mean difference) over the periods where the
+/// reference moved more than 0.3 m, after the first `settle` seconds.
+fn heading_against_reference_motion(out: &RunOutput, settle: f64) -> (f64, f64) {
+    let (mut worst, mut sum, mut n) = (0.0f64, 0.0, 0usize);
+    for w in out.records.windows(2) {
+        if w[1].t < settle {
+            continue;
+        }
+        let (a, b) = (w[0].vehicles[0].desired, w[1].vehicles[0].desired);
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        if dx.hypot(dy) < 0.3 {
+            continue;
+        }
+        let psi = w[1].vehicles[0].eta[4];
+        let d = (dy.atan2(dx) - psi + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+            - std::f64::consts::PI;
+        worst = worst.max(d.abs().to_degrees());
+        sum += d.abs().to_degrees();
+        n += 1;
+    }
+    (worst, sum / n.max(1) as f64)
+}
+
+/// An obstacle on the line with the way round to the right, one vehicle.
+fn detour_alone() -> Scenario {
+    let mut s = light(Scenario::paper());
+    s.vehicles.truncate(1);
+    s.obstacles = vec![ObstacleConfig::fixed("O", [90.0, 5.0, -100.0], 10.0)];
+    s.goal.position = [200.0, 0.0, -100.0];
+    s.simulation.duration = 260.0;
+    s
+}
+
+#[test]
+fn the_reference_follows_its_planned_detour_while_the_leader_keeps_up() {
+    // with the heading taken from the reference's own velocity, the hull
+    // points where the reference goes: the displacement advances along the
+    // plan from the reference's progress, not from the leader's, so a
+    // leader level with its reference does not see it stall beside a
+    // velocity (and heading) that says it moves across the line
+    let mut s = detour_alone();
+    s.controller.heading_lookahead = 0.0;
+    let out = fly_recording(&s);
+    assert_eq!(out.summary.danger_entries, 0, "{:?}", out.summary);
+    assert!(out.summary.goal_reached, "{:?}", out.summary);
+    let lateral = out
+        .records
+        .iter()
+        .map(|r| r.vehicles[0].desired[1].abs())
+        .fold(0.0, f64::max);
+    assert!(lateral > 20.0, "the reference went round ({lateral} m)");
+    let (worst, mean) = heading_against_reference_motion(&out, 10.0);
+    assert!(
+        // (from the leader's progress, as before: mean 20.6°, worst 50.8°)
+        mean < 8.0 && worst < 40.0,
+        "hull heading against the reference's motion: mean {mean:.1}°, worst {worst:.1}°"
+    );
+}
+
+#[test]
+fn the_heading_looks_ahead_along_the_reference() {
+    // the planned displacement is piecewise linear; looking 40 m ahead the
+    // hull turns less in all than following each segment's direction
+    // (173° against 211° on this build)
+    let total_turn = |lookahead: f64| {
+        let mut s = detour_alone();
+        s.controller.heading_lookahead = lookahead;
+        let out = fly_recording(&s);
+        assert_eq!(out.summary.danger_entries, 0, "{:?}", out.summary);
+        assert!(out.summary.goal_reached, "{:?}", out.summary);
+        out.records
+            .windows(2)
+            .map(|w| {
+                (w[1].vehicles[0].eta[4] - w[0].vehicles[0].eta[4])
+                    .abs()
+                    .to_degrees()
+            })
+            .sum::<f64>()
+    };
+    let (direct, ahead) = (total_turn(0.0), total_turn(40.0));
+    assert!(
+        ahead < 0.9 * direct,
+        "total yaw change {ahead:.0}° looking ahead against {direct:.0}°"
+    );
+    let mut bad = detour_alone();
+    bad.controller.heading_lookahead = -1.0;
+    assert!(bad.validate().is_err());
 }

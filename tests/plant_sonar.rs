@@ -25,7 +25,7 @@ fn sonar(rule: SonarDetection) -> Sonar {
 }
 
 fn seen(s: &Sonar, m: [f64; 3], r: f64) -> bool {
-    s.detect(P, PSI, earth(m), r).is_some()
+    s.detect(P, PSI, 0.0, earth(m), r).is_some()
 }
 
 fn polar(range: f64, bearing_deg: f64, elev_deg: f64) -> [f64; 3] {
@@ -110,7 +110,7 @@ fn any_part_rule_boundaries() {
     // a sphere straddling the cone's edge with its centre outside is seen
     assert!(seen(&s, polar(50.0, 20.0, 0.0), r));
     assert!(sonar(SonarDetection::Centre)
-        .detect(P, PSI, earth(polar(50.0, 20.0, 0.0)), r)
+        .detect(P, PSI, 0.0, earth(polar(50.0, 20.0, 0.0)), r)
         .is_none());
 }
 
@@ -141,4 +141,94 @@ fn ocean_reports_contacts_without_identity() {
     assert_eq!(c.radius, 5.0);
     assert!(out[1].bearing < 0.0 && out[1].elevation < 0.0);
     assert!(o.sonar_contacts(3, &mut out).is_err());
+}
+
+fn panning(amplitude_deg: f64, rate_deg: f64) -> Sonar {
+    Sonar::new(&SonarConfig {
+        pan_amplitude_deg: amplitude_deg,
+        pan_rate_deg: rate_deg,
+        ..SonarConfig::default()
+    })
+}
+
+#[test]
+fn the_head_pans_as_a_triangle_wave() {
+    // ±90° at 60°/s: a quarter period is 1.5 s
+    let s = panning(90.0, 60.0);
+    let a = 90f64.to_radians();
+    for (t, want) in [
+        (0.0, 0.0),
+        (0.75, a / 2.0),
+        (1.5, a),
+        (2.25, a / 2.0),
+        (3.0, 0.0),
+        (4.5, -a),
+        (6.0, 0.0),
+        (7.5, a),
+        (-1.5, -a),
+    ] {
+        assert!(
+            (s.pan(t) - want).abs() < 1e-12,
+            "pan({t}) = {}, expected {want}",
+            s.pan(t)
+        );
+    }
+    // within the amplitude, and never faster than the rate
+    let (rate, h) = (60f64.to_radians(), 0.01);
+    for k in 0..2000 {
+        let t = k as f64 * 0.013;
+        assert!(s.pan(t).abs() <= a + 1e-12);
+        assert!((s.pan(t + h) - s.pan(t)).abs() <= rate * h + 1e-12);
+    }
+    assert!((s.look(0.4, 1.5) - (0.4 + a)).abs() < 1e-12);
+    let fixed = panning(0.0, 60.0);
+    assert_eq!(fixed.pan(3.3), 0.0);
+    assert_eq!(fixed.look(0.4, 3.3), 0.4);
+}
+
+#[test]
+fn a_panning_head_sees_aside_and_reports_heading_frame_bearings() {
+    let s = panning(90.0, 60.0);
+    let target = earth(polar(50.0, 60.0, 0.0));
+    // at t = 0 the head looks ahead: 60° to the left is outside its ±15°
+    assert!(s.detect(P, PSI, 0.0, target, 1.0).is_none());
+    // at t = 1 s the head points 60° to the left
+    let c = s.detect(P, PSI, 1.0, target, 1.0).expect("seen");
+    assert!((c.bearing - 60f64.to_radians()).abs() < 1e-12);
+    assert!((c.range - 50.0).abs() < 1e-9);
+    assert!(c.elevation.abs() < 1e-12);
+    // at t = 4 s it points 60° to the right
+    assert!(s.detect(P, PSI, 4.0, target, 1.0).is_none());
+    let right = earth(polar(50.0, -60.0, 0.0));
+    let c = s.detect(P, PSI, 4.0, right, 1.0).expect("seen");
+    assert!((c.bearing + 60f64.to_radians()).abs() < 1e-12);
+    // a head fixed to the hull never sees it
+    let fixed = panning(0.0, 60.0);
+    assert!((0..100).all(|k| fixed.detect(P, PSI, k as f64 * 0.1, target, 1.0).is_none()));
+}
+
+#[test]
+fn pan_settings_are_validated() {
+    for (amplitude, rate, ok) in [
+        (90.0, 60.0, true),
+        (0.0, 60.0, true),
+        (180.0, 10.0, true),
+        (180.5, 10.0, false),
+        (-1.0, 10.0, false),
+        (f64::NAN, 10.0, false),
+        (90.0, 0.0, false),
+        (90.0, -5.0, false),
+        (90.0, f64::INFINITY, false),
+    ] {
+        let cfg = SonarConfig {
+            pan_amplitude_deg: amplitude,
+            pan_rate_deg: rate,
+            ..SonarConfig::default()
+        };
+        assert_eq!(
+            cfg.validate().is_ok(),
+            ok,
+            "pan_amplitude_deg {amplitude}, pan_rate_deg {rate}"
+        );
+    }
 }

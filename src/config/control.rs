@@ -115,6 +115,12 @@ pub struct ControlConfig {
     /// reference velocity (look where you go) instead of the straight line
     /// to the goal; followers copy the leader's broadcast attitude.
     pub heading_along_motion: bool,
+    /// With `heading_along_motion`, the leader's yaw reference points from
+    /// each reference point to the reference this far ahead along the
+    /// line, m (0: the direction of the reference velocity itself). The
+    /// planned displacement is piecewise linear, and its corners and small
+    /// re-planning wiggles would otherwise turn the hull.
+    pub heading_lookahead: f64,
     /// Within this remaining path length of the goal the leader sweeps its
     /// heading about its direction of motion (and, holding at the goal, all
     /// round), so the forward sonar covers the goal's surroundings, where an
@@ -234,7 +240,7 @@ impl Default for ControlConfig {
             lambda: [0.368, 0.01, 0.4, 0.02, 0.001],
             wp: [1.0, 1.0, 1.0],
             q: [50.0, 50.0, 50.0, 2000.0, 2000.0],
-            attitude_weight: [2000.0, 2000.0],
+            attitude_weight: [2000.0, 500.0],
             r: [1.0; 5],
             g1: 0.0005,
             g2: 0.005,
@@ -250,13 +256,14 @@ impl Default for ControlConfig {
             feedback_max: 1.0,
             nominal_speed: 1.0,
             max_reference_lead: 10.0,
-            detour_clearance: 5.0,
+            detour_clearance: 10.0,
             detour_ramp: 60.0,
             detour_lateral_cost: 1.0,
             detour_vertical_cost: 4.0,
             detour_footprint: true,
             detour_planner: DetourMode::Lattice,
             heading_along_motion: true,
+            heading_lookahead: 40.0,
             scan_distance: 100.0,
             scan_departure_distance: 80.0,
             scan_lost_distance: 80.0,
@@ -342,6 +349,8 @@ impl ControlConfig {
         self.nominal_speed.positive("controller.nominal_speed")?;
         self.max_reference_lead
             .positive("controller.max_reference_lead")?;
+        self.heading_lookahead
+            .non_negative("controller.heading_lookahead")?;
         self.detour_clearance
             .non_negative("controller.detour_clearance")?;
         self.detour_ramp.positive("controller.detour_ramp")?;

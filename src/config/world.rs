@@ -594,6 +594,16 @@ pub struct SonarConfig {
     pub vertical_aperture_deg: f64,
     /// Detection rule for spheres.
     pub detection: SonarDetection,
+    /// Half-width of the sector the sonar head pans through, relative to
+    /// the heading, deg (0 = the head is fixed to the hull, Eq. 6 as
+    /// written; at most 180). The head of a mechanically scanned sonar
+    /// sweeps the cone from side to side, so the vehicle sees beside its
+    /// path without turning its hull.
+    pub pan_amplitude_deg: f64,
+    /// Angular speed of the panning head, deg/s. With one scan per control
+    /// period T, a speed of at most α/T leaves no gap between consecutive
+    /// cones.
+    pub pan_rate_deg: f64,
 }
 
 impl Default for SonarConfig {
@@ -603,6 +613,8 @@ impl Default for SonarConfig {
             horizontal_aperture_deg: 30.0,
             vertical_aperture_deg: 60.0,
             detection: SonarDetection::AnyPart,
+            pan_amplitude_deg: 90.0,
+            pan_rate_deg: 60.0,
         }
     }
 }
@@ -626,6 +638,15 @@ impl SonarConfig {
                 return Err(Error::config(f, format!("{v} must be below 180 deg")));
             }
         }
+        self.pan_amplitude_deg
+            .non_negative("sonar.pan_amplitude_deg")?;
+        if self.pan_amplitude_deg > 180.0 {
+            return Err(Error::config(
+                "sonar.pan_amplitude_deg",
+                format!("{} must be at most 180 deg", self.pan_amplitude_deg),
+            ));
+        }
+        self.pan_rate_deg.positive("sonar.pan_rate_deg")?;
         Ok(())
     }
 }

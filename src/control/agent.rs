@@ -193,6 +193,9 @@ pub struct Agent {
     scan_phase: f64,
     /// Current half-width of that sweep, rad.
     scan_amp: f64,
+    /// The leader's last yaw reference taken from its motion, held when the
+    /// reference stops (at the goal), rad.
+    hold_yaw: f64,
     optimizers: Vec<Box<dyn Optimizer>>,
     limits: Limits,
     rng: Rng,
@@ -341,6 +344,7 @@ impl Agent {
             displacement: [0.0; 3],
             scan_phase: 0.0,
             scan_amp: 0.0,
+            hold_yaw: yaw,
             optimizers,
             limits,
             rng: crate::optim::rng_from_seed(seed),
@@ -510,7 +514,7 @@ impl Agent {
         if self.cfg.track_reachable_set {
             let view = super::tracker::View {
                 sonar: &self.sonar,
-                psi: state.eta[4],
+                psi: self.sonar.look(state.eta[4], t),
             };
             self.tracker
                 .update_with_view(t, state.position(), Some(view), contacts);
@@ -764,6 +768,11 @@ impl Agent {
         let mut leader_stale = false;
         match self.role {
             Role::Leader => {
+                // the displacement belongs to the reference's own progress,
+                // so the plan starts there: then the reference follows the
+                // plan's slope, and its velocity and heading (from that
+                // slope) agree with where it goes
+                let s_anchor = self.s_ref;
                 self.s_ref = (self.s_ref + cfg.nominal_speed * dt)
                     .min(s_now + cfg.max_reference_lead)
                     .min(self.path_len);
@@ -784,7 +793,7 @@ impl Agent {
                     });
                 }
                 self.detour
-                    .update_from(s_now, self.displacement, &self.detour_obstacles);
+                    .update_from(s_anchor, self.displacement, &self.detour_obstacles);
                 // the displacement moves towards the detour at most at
                 // `detour_rate` across the line and `detour_vertical_rate`
                 // in depth, so a changed detour never jerks the leader and
@@ -815,7 +824,10 @@ impl Agent {
                             && dist(tr.predict(t), pos) - tr.radius - self.zones.obstacle_danger - u
                                 < cfg.scan_lost_distance
                     });
+                // a panning sonar head looks aside by itself: the hull
+                // sweeps only for a head fixed to it
                 let scan_on = cfg.heading_along_motion
+                    && self.sonar.pan_amplitude == 0.0
                     && ((cfg.scan_distance > 0.0 && path_len - s_now < cfg.scan_distance)
                         || s_now < cfg.scan_departure_distance
                         || lost_near);
@@ -853,15 +865,38 @@ impl Agent {
                     prev = disp;
                     prob.ref_vel[j] = [vel[0], vel[1], vel[2], 0.0, 0.0];
                     let to_ref = [prob.ref_pos[j][0] - pos[0], prob.ref_pos[j][1] - pos[1]];
+                    // the heading looks `heading_lookahead` metres ahead
+                    // along the reference, so the corners and small wiggles
+                    // of the planned displacement do not turn the hull
+                    let ahead = if cfg.heading_lookahead > 0.0 && s < self.path_len {
+                        let sa = s + cfg.heading_lookahead;
+                        let steps =
+                            (j + 1) as f64 + cfg.heading_lookahead / (cfg.nominal_speed * dt);
+                        let da = step_towards(self.displacement, self.detour.offset(sa), steps);
+                        let ba = path_point(sa);
+                        [
+                            ba[0] + da[0] - prob.ref_pos[j][0],
+                            ba[1] + da[1] - prob.ref_pos[j][1],
+                        ]
+                    } else {
+                        [0.0, 0.0]
+                    };
                     let yaw = if !cfg.heading_along_motion {
                         self.path_yaw
+                    } else if ahead[0].hypot(ahead[1]) > HEADING_REF_DISTANCE {
+                        ahead[1].atan2(ahead[0])
                     } else if vel[0].hypot(vel[1]) > 0.2 {
                         vel[1].atan2(vel[0])
                     } else if to_ref[0].hypot(to_ref[1]) > HEADING_REF_DISTANCE {
                         to_ref[1].atan2(to_ref[0])
                     } else {
-                        self.path_yaw
+                        // stopped on its reference (at the goal): keep the
+                        // heading it came with instead of turning to the line
+                        self.hold_yaw
                     };
+                    if j == 0 && cfg.heading_along_motion {
+                        self.hold_yaw = yaw;
+                    }
                     let mut sweep =
                         self.scan_amp * (self.scan_phase + scan_speed * dt * (j + 1) as f64).sin();
                     let hs = vel[0].hypot(vel[1]);

@@ -103,7 +103,8 @@ impl World for OceanWorld {
 
 /// An ideal world for tests: each vehicle *is* the prediction model
 /// (integrated at the plant step), plus an optional constant current; the
-/// obstacles move at constant velocity; the sonar is the cone of Eq. 6.
+/// obstacles move at constant velocity; the sonar is the cone of Eq. 6 (on
+/// the scenario's panning head, see [`crate::plant::sonar::Sonar::pan`]).
 #[derive(Debug, Clone)]
 pub struct IdealWorld {
     models: Vec<Model>,
@@ -112,6 +113,8 @@ pub struct IdealWorld {
     obstacles: Vec<([f64; 3], [f64; 3], f64)>,
     current: [f64; 3],
     sonar: SonarConfig,
+    head: crate::plant::sonar::Sonar,
+    time: f64,
 }
 
 impl IdealWorld {
@@ -149,6 +152,8 @@ impl IdealWorld {
                 .collect(),
             current,
             sonar: scenario.sonar.clone(),
+            head: crate::plant::sonar::Sonar::new(&scenario.sonar),
+            time: 0.0,
         }
     }
 }
@@ -165,9 +170,10 @@ impl World for IdealWorld {
     }
     fn contacts(&mut self, i: usize, out: &mut Vec<Observation>) {
         out.clear();
-        let s = &self.states[i];
+        let mut s = self.states[i];
+        s.eta[4] = self.head.look(s.eta[4], self.time);
         for (c, _, r) in &self.obstacles {
-            if in_cone(&self.sonar, s, *c, *r) {
+            if in_cone(&self.sonar, &s, *c, *r) {
                 out.push(Observation {
                     position: *c,
                     radius: *r,
@@ -202,6 +208,7 @@ impl World for IdealWorld {
                 c[d] += h * v[d];
             }
         }
+        self.time += h;
         Ok(())
     }
 }

@@ -159,7 +159,8 @@ pub struct Tracker {
 pub struct View<'a> {
     /// The sonar's geometry (the same model as the plant's).
     pub sonar: &'a crate::plant::sonar::Sonar,
-    /// Heading of the vehicle, rad.
+    /// Direction the cone points in, rad: the vehicle's heading plus the
+    /// angle of a panning head ([`crate::plant::sonar::Sonar::look`]).
     pub psi: f64,
 }
 

@@ -422,8 +422,9 @@ impl Ocean {
         let eta = &self.states[i].eta;
         let p = [eta[0], eta[1], eta[2]];
         let dropout = self.faults.sonar_dropout;
+        let t = self.time();
         for (k, o) in self.obstacle_states.iter().enumerate() {
-            if let Some(c) = self.sonar.detect(p, eta[4], o.center, o.radius) {
+            if let Some(c) = self.sonar.detect(p, eta[4], t, o.center, o.radius) {
                 if dropout > 0.0 && self.dropped(i, k, dropout) {
                     continue;
                 }

@@ -27,6 +27,13 @@
 //!   elevation edge |e_c| − e_max), and the sphere is seen iff that distance
 //!   is ≤ its radius. A vehicle inside a sphere sees it.
 //!
+//! Panning head. With `pan_amplitude_deg` A > 0 the head of a mechanically
+//! scanned sonar sweeps the cone from side to side relative to the heading:
+//! the cone points along ψ + φ(t), with φ a triangle wave of amplitude A
+//! and angular speed ω = `pan_rate_deg`, φ(0) = 0, rising first
+//! ([`Sonar::pan`]). Eq. 6 holds in the frame of the head; contacts keep
+//! their bearing in the heading frame. A = 0 is Eq. 6 with the head fixed.
+//!
 //! A [`Contact`] carries what a sonar measures — no identity.
 //!
 //! ## References
@@ -63,6 +70,10 @@ pub struct Sonar {
     pub max_elevation: f64,
     /// Detection rule.
     pub detection: SonarDetection,
+    /// Half-width of the head's pan, rad (0 = fixed head).
+    pub pan_amplitude: f64,
+    /// Angular speed of the head, rad/s.
+    pub pan_rate: f64,
 }
 
 impl Sonar {
@@ -73,7 +84,32 @@ impl Sonar {
             half_bearing: (cfg.horizontal_aperture_deg / 2.0).to_radians(),
             max_elevation: (cfg.vertical_aperture_deg / 2.0).to_radians().sin().atan(),
             detection: cfg.detection,
+            pan_amplitude: cfg.pan_amplitude_deg.to_radians(),
+            pan_rate: cfg.pan_rate_deg.to_radians(),
         }
+    }
+
+    /// The head's angle relative to the heading at time `t`, rad: a triangle
+    /// wave of amplitude `pan_amplitude` at speed `pan_rate`, 0 at t = 0 and
+    /// rising first (+ to the left); 0 for a fixed head.
+    pub fn pan(&self, t: f64) -> f64 {
+        let a = self.pan_amplitude;
+        if a <= 0.0 {
+            return 0.0;
+        }
+        // distance travelled along the zig-zag, folded into one period 4a
+        let x = (self.pan_rate * t + a).rem_euclid(4.0 * a);
+        if x <= 2.0 * a {
+            x - a
+        } else {
+            3.0 * a - x
+        }
+    }
+
+    /// The direction the cone points in at time `t` for a vehicle with yaw
+    /// `psi`, rad.
+    pub fn look(&self, psi: f64, t: f64) -> f64 {
+        psi + self.pan(t)
     }
 
     /// `target − vehicle` in the heading frame of a vehicle with yaw `psi`.
@@ -153,16 +189,18 @@ impl Sonar {
         best
     }
 
-    /// The contact an obstacle gives a vehicle at `position` with yaw `psi`,
-    /// if it is detected.
+    /// The contact an obstacle gives a vehicle at `position` with yaw `psi`
+    /// at time `t` (which places a panning head), if it is detected.
     pub fn detect(
         &self,
         position: [f64; 3],
         psi: f64,
+        t: f64,
         center: [f64; 3],
         radius: f64,
     ) -> Option<Contact> {
-        let m = Self::heading_frame(position, psi, center);
+        let look = self.look(psi, t);
+        let m = Self::heading_frame(position, look, center);
         let seen = match self.detection {
             SonarDetection::Centre => self.sees_point(m),
             SonarDetection::AnyPart => self.sees_sphere(m, radius),
@@ -170,6 +208,11 @@ impl Sonar {
         if !seen {
             return None;
         }
+        let m = if look == psi {
+            m
+        } else {
+            Self::heading_frame(position, psi, center)
+        };
         let rh = m[0].hypot(m[1]);
         Some(Contact {
             position: center,
