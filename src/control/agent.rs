@@ -771,8 +771,12 @@ impl Agent {
                 // the displacement belongs to the reference's own progress,
                 // so the plan starts there: then the reference follows the
                 // plan's slope, and its velocity and heading (from that
-                // slope) agree with where it goes
+                // slope) agree with where it goes. The displacement moves
+                // one period's progress along the plan even while
+                // `max_reference_lead` holds the reference back, so a
+                // reference stopped beside a zone still moves round it
                 let s_anchor = self.s_ref;
+                let s_step = (s_anchor + cfg.nominal_speed * dt).min(self.path_len);
                 self.s_ref = (self.s_ref + cfg.nominal_speed * dt)
                     .min(s_now + cfg.max_reference_lead)
                     .min(self.path_len);
@@ -809,7 +813,7 @@ impl Agent {
                 let step_towards = |from: [f64; 3], to: [f64; 3], steps: f64| {
                     step_displacement(from, to, steps, axes)
                 };
-                let target = self.detour.offset(self.s_ref);
+                let target = self.detour.offset(s_step);
                 self.displacement = step_towards(self.displacement, target, 1.0);
                 let v_nom = if self.s_ref < self.path_len {
                     cfg.nominal_speed
