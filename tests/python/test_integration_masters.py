@@ -81,9 +81,24 @@ SPREAD_SEEDS = (2, 3, 4, 5, 6)
 # With the floor seed 1's lies 4.0 sd out; the uncompensated run (iae
 # 3.460, +294 %; gs 10.9 against 1.32) stays far out. (Before the sweep
 # change the Gauss-Seidel seeds agreed to 1.3 % and Jacobi was +18-32 %.)
+# With the panning sonar head and the reference changes of docs/method.md
+# section 4 the Gauss-Seidel seeds 1-6 agree closely again: iae 0.623 /
+# 0.612 / 0.623 / 0.614 / 0.630 / 0.626 (sd 0.007), gs sd 0.008, mean
+# window 1.969-1.972 (sd 0.0012), and all six arrive in the same period
+# (time to goal 261.5 s, sd 0). Compensated Jacobi, controller seed 1:
+# iae 1.010 at h = T (+62 %), 0.650 at T/10 (+4 %); the uncompensated run
+# 1.308 (+110 %), gs 5.39 against 0.494. So iae's floor is 15 % (seed 1's
+# compensated run 4.1 sd out, the uncompensated one 7.3 sd), the mean
+# window's 1 % (the compensated run's plan, from the model's prediction,
+# sees an obstacle in its warning area slightly more often: 1.990 against
+# 1.969), time to goal's one control period, and an obstacle's margin has
+# a relative floor of 3 % besides the 0.5 m: the margin to an obstacle
+# 60 m from the path (O4: 57.6 against 61.4 m) moves with where the
+# formation passes, while a close one is pinned by the constraint.
 SPREAD_K = 5.0
-SD_FLOOR = {"min_danger_margin": 0.5, "min_obstacle_margin": 0.5, "min_separation": 0.5}
-SD_FLOOR_REL = {"iae": 0.25, "gs": 0.08, "vc": 0.10, "path_length": 0.03, "infeasible_solves": 0.05}
+SD_FLOOR = {"min_danger_margin": 0.5, "min_obstacle_margin": 0.5, "min_separation": 0.5, "time_to_goal": 0.5}
+SD_FLOOR_REL = {"iae": 0.15, "gs": 0.08, "vc": 0.10, "path_length": 0.03, "infeasible_solves": 0.05,
+                "mean_window": 0.01, "min_obstacle_margin": 0.03}
 SPREAD_KEYS = ("iae", "gs", "vc", "path_length", "mean_window", "min_separation", "min_danger_margin",
                "min_obstacle_margin", "time_to_goal", "infeasible_solves")
 EQUAL_KEYS = ("danger_entries", "goal_reached", "failed_solves")
@@ -205,10 +220,11 @@ def test_master_agrees_with_the_fmpy_run_within_the_seed_spread(runs, master, st
 
 def test_the_reference_spread_is_a_spread(runs):
     """The yardstick itself: every seed reaches the goal with no entry, and
-    the seeds do differ (a zero spread would demand bit equality)."""
+    the seeds do differ (a zero spread would demand bit equality; time to
+    goal, the same period in all six seeds, has a floor instead)."""
     for r in runs["spread"]:
         assert r["goal_reached"] and r["danger_entries"] == 0 and r["failed_solves"] == 0
-    for k in ("iae", "gs", "time_to_goal"):
+    for k in ("iae", "gs", "vc"):
         assert statistics.stdev([runs["fmpy"][k]] + [r[k] for r in runs["spread"]]) > 0.0
 
 
