@@ -777,9 +777,7 @@ impl Agent {
                 // reference stopped beside a zone still moves round it
                 let s_anchor = self.s_ref;
                 let s_step = (s_anchor + cfg.nominal_speed * dt).min(self.path_len);
-                self.s_ref = (self.s_ref + cfg.nominal_speed * dt)
-                    .min(s_now + cfg.max_reference_lead)
-                    .min(self.path_len);
+                self.s_ref = s_step.min(s_now + cfg.max_reference_lead);
                 self.detour_obstacles.clear();
                 for tr in self.tracker.tracks() {
                     self.detour_obstacles.push(DetourObstacle {
@@ -872,7 +870,10 @@ impl Agent {
                     // the heading looks `heading_lookahead` metres ahead
                     // along the reference, so the corners and small wiggles
                     // of the planned displacement do not turn the hull
-                    let ahead = if cfg.heading_lookahead > 0.0 && s < self.path_len {
+                    let ahead = if cfg.heading_along_motion
+                        && cfg.heading_lookahead > 0.0
+                        && s < self.path_len
+                    {
                         let sa = s + cfg.heading_lookahead;
                         let steps =
                             (j + 1) as f64 + cfg.heading_lookahead / (cfg.nominal_speed * dt);
