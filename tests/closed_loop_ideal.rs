@@ -12,6 +12,7 @@ use auv_formation::config::{ObstacleConfig, Scenario};
 use auv_formation::control::closed_loop::{
     build_formation, run, IdealWorld, RunOptions, RunOutput,
 };
+use auv_formation::control::model::wrap_angle;
 
 fn fly(s: &Scenario, seed: u64, opts: &RunOptions, threads: usize) -> RunOutput {
     let mut f = build_formation(s, seed).unwrap();
@@ -401,8 +402,7 @@ fn heading_against_reference_motion(out: &RunOutput, settle: f64) -> (f64, f64) 
             continue;
         }
         let psi = w[1].vehicles[0].eta[4];
-        let d = (dy.atan2(dx) - psi + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-            - std::f64::consts::PI;
+        let d = wrap_angle(dy.atan2(dx) - psi);
         worst = worst.max(d.abs().to_degrees());
         sum += d.abs().to_degrees();
         n += 1;
