@@ -58,13 +58,14 @@ pub fn mantegna_sigma(chi: f64) -> f64 {
 }
 
 /// One Lévy step of Eq. 23: `0.01 · r_a · σ / |r_b|^{1/χ}` with
-/// r_a, r_b ~ N(0, 1) and χ = 1.5 (`sigma` = [`mantegna_sigma`]`(1.5)`).
+/// r_a, r_b ~ N(0, 1) and χ = 1.5 (`sigma` = [`mantegna_sigma`]`(1.5)`):
+/// [`levy_fill`] of one entry, so `n` calls give the values of one
+/// `levy_fill` of `n` entries.
 #[inline]
 pub fn levy(rng: &mut Rng, sigma: f64) -> f64 {
-    let ra = normal(rng);
-    let rb = normal(rng);
-    // 1/|r_b|^{1/1.5} = (r_b²)^{−1/3}.
-    0.01 * ra * sigma * inv_cbrt(rb * rb)
+    let (mut s, mut t) = ([0.0], [0.0]);
+    levy_fill(rng, sigma, &mut s, &mut t);
+    s[0]
 }
 
 /// `x^{−1/3}` for `x ≥ 0` (`+inf` at 0): a bit-level first guess refined by
@@ -85,12 +86,12 @@ pub fn inv_cbrt(x: f64) -> f64 {
             f64::NAN
         };
     }
-    let mut y = f64::from_bits(0x553E_F0FF_289D_D794_u64.wrapping_sub(x.to_bits() / 3));
-    for _ in 0..2 {
-        y *= (4.0 - x * y * y * y) * (1.0 / 3.0);
-    }
-    y
+    inv_cbrt_normal(x)
 }
+
+/// The first guess of [`inv_cbrt`]: `MAGIC − hi(x)/3` as the high word of
+/// `y`, `hi(x)` the high word of `x`'s bits.
+const INV_CBRT_MAGIC_HI: u32 = 0x553E_F0FF;
 
 /// The 256-layer ziggurat of the unnormalised normal density
 /// `f(x) = exp(−x²/2)` (Marsaglia & Tsang 2000): layer edges `x[i]`, falling
@@ -190,21 +191,96 @@ pub fn index(rng: &mut Rng, n: usize) -> usize {
     ((u128::from(rng.next_u64()) * n as u128) >> 64) as usize
 }
 
-/// Fill `steps` with Lévy steps of Eq. 23 (the same values as calling
-/// [`levy`] once per entry, drawn in that order, but with the arithmetic in a
-/// separate dependency-free loop that the processor can pipeline).
+/// Fill `steps` with Lévy steps of Eq. 23, `0.01 · r_a · σ / |r_b|^{1/χ}`.
+///
+/// Each step's pair (r_a, r_b) comes from one 64-bit word, a ziggurat draw
+/// from each 32-bit half (low half r_a; 8 bits of layer and 24 of position,
+/// against 52 for [`normal`]). The common case runs in a loop without a call,
+/// so the generator's state can stay in registers; a word with a rejected
+/// half (about 2 % of them) leaves it for the ziggurat's slow path, which
+/// draws further full words. The arithmetic runs in a separate
+/// dependency-free loop that the processor can pipeline. `scratch` must be
+/// at least as long as `steps`.
 #[inline]
 pub fn levy_fill(rng: &mut Rng, sigma: f64, steps: &mut [f64], scratch: &mut [f64]) {
+    use rand::Rng as _;
     let z = ziggurat();
-    for (s, t) in steps.iter_mut().zip(scratch.iter_mut()) {
-        let ra = normal_from(z, rng);
-        let rb = normal_from(z, rng);
-        *s = 0.01 * ra * sigma;
-        *t = rb * rb;
+    let c = 0.01 * sigma;
+    let n = steps.len().min(scratch.len());
+    let mut k = 0;
+    while k < n {
+        let mut bits = 0;
+        while k < n {
+            bits = rng.next_u64();
+            let (a, b) = (bits as u32, (bits >> 32) as u32);
+            let (ia, ib) = ((a & 0xff) as usize, (b & 0xff) as usize);
+            let ra = position32(a) * z.x[ia];
+            let rb = position32(b) * z.x[ib];
+            if ra.abs() >= z.x[ia + 1] || rb.abs() >= z.x[ib + 1] {
+                break;
+            }
+            steps[k] = c * ra;
+            scratch[k] = rb * rb;
+            k += 1;
+        }
+        if k < n {
+            let (ra, rb) = normal_pair_rest(z, rng, bits);
+            steps[k] = c * ra;
+            // r_b is never 0 on the 32-bit path (its positions are
+            // midpoints); the floor guards the slow path's 52-bit draws.
+            scratch[k] = (rb * rb).max(f64::MIN_POSITIVE);
+            k += 1;
+        }
     }
-    for (s, t) in steps.iter_mut().zip(scratch.iter()) {
-        *s *= inv_cbrt(*t);
+    for (s, t) in steps[..n].iter_mut().zip(&scratch[..n]) {
+        *s *= inv_cbrt_normal(*t);
     }
+}
+
+/// The two normals of a word `bits` one of whose halves the fast path of
+/// [`levy_fill`] rejected: each half's ziggurat draw, completed by
+/// [`normal_slow`] where it was rejected.
+#[cold]
+#[inline(never)]
+fn normal_pair_rest(z: &'static Ziggurat, rng: &mut Rng, bits: u64) -> (f64, f64) {
+    let a = normal32(z, rng, bits as u32);
+    let b = normal32(z, rng, (bits >> 32) as u32);
+    (a, b)
+}
+
+/// A ziggurat draw from the 32-bit word `w`: layer from its low 8 bits,
+/// position from [`position32`].
+#[inline(always)]
+fn normal32(z: &'static Ziggurat, rng: &mut Rng, w: u32) -> f64 {
+    let i = (w & 0xff) as usize;
+    let u = position32(w);
+    let x = u * z.x[i];
+    if x.abs() < z.x[i + 1] {
+        return x;
+    }
+    normal_slow(rng, z, i, u)
+}
+
+/// The position `u ∈ (−1, 1)` of a 32-bit ziggurat draw: the midpoints of a
+/// 2^24 grid from its high 24 bits, never 0.
+#[inline(always)]
+fn position32(w: u32) -> f64 {
+    ((w >> 8) as f64 + 0.5) * (2.0 / (1u32 << 24) as f64) - 1.0
+}
+
+/// [`inv_cbrt`] for a normal, finite `x > 0` (not checked): the same
+/// arithmetic without the range test, so a loop over it has no branch.
+#[inline(always)]
+fn inv_cbrt_normal(x: f64) -> f64 {
+    // The first guess from the high word alone (the low 32 bits move it by
+    // less than 2^−20): a 32-bit division by 3, which vector units can do
+    // by multiplication, instead of a 64-bit one.
+    let q = ((x.to_bits() >> 32) as u32) / 3;
+    let mut y = f64::from_bits(u64::from(INV_CBRT_MAGIC_HI.wrapping_sub(q)) << 32);
+    for _ in 0..2 {
+        y *= (4.0 - x * y * y * y) * (1.0 / 3.0);
+    }
+    y
 }
 
 /// Mirror reflection into `[lo, hi]` (the paper's Eq. 24), repeated as often
@@ -263,15 +339,33 @@ pub fn uniform_point(rng: &mut Rng, bounds: &Bounds, x: &mut [f64]) {
     }
 }
 
-/// Pick `z` distinct dimensions: afterwards `perm[..z]` holds them (a partial
-/// Fisher–Yates shuffle of the persistent permutation `perm`).
+/// Pick `z` distinct dimensions of `perm` (a permutation of `0..d`, kept
+/// between calls) uniformly at random and return where they lie:
+/// `perm[range]`. A partial Fisher–Yates shuffle of the shorter side — the
+/// `z` chosen dimensions when `z ≤ d/2`, otherwise the `d − z` left out —
+/// with two 32-bit indices from each 64-bit draw (Lemire's multiply-shift,
+/// bias below `d / 2^32`).
 #[inline]
-pub fn choose_dims(rng: &mut Rng, perm: &mut [usize], z: usize) {
+pub fn choose_dims(rng: &mut Rng, perm: &mut [usize], z: usize) -> std::ops::Range<usize> {
+    use rand::Rng as _;
     let d = perm.len();
-    for k in 0..z.min(d) {
-        let j = k + index(rng, d - k);
+    let z = z.min(d);
+    let (k_end, chosen) = if 2 * z <= d {
+        (z, 0..z)
+    } else {
+        (d - z, d - z..d)
+    };
+    let mut bits = 0u64;
+    for k in 0..k_end {
+        if k % 2 == 0 {
+            bits = rng.next_u64();
+        } else {
+            bits >>= 32;
+        }
+        let j = k + (((bits & 0xffff_ffff) * (d - k) as u64) >> 32) as usize;
         perm.swap(k, j);
     }
+    chosen
 }
 
 /// Check the arguments every [`super::Optimizer::solve`] receives.
@@ -580,5 +674,88 @@ mod tests {
     fn modular_mapping_is_fwa_eq_4() {
         assert!((modular(7.0, -5.0, 5.0) - (-5.0 + 7.0 % 10.0)).abs() < 1e-15);
         assert!((modular(-12.0, -5.0, 5.0) - (-5.0 + 2.0)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn levy_fill_gives_the_values_of_repeated_levy_steps() {
+        let sigma = mantegna_sigma(LEVY_CHI);
+        let (mut a, mut b) = (
+            crate::optim::rng_from_seed(5),
+            crate::optim::rng_from_seed(5),
+        );
+        let mut steps = vec![0.0; 3000];
+        let mut scratch = vec![0.0; 3000];
+        levy_fill(&mut a, sigma, &mut steps, &mut scratch);
+        for (k, &s) in steps.iter().enumerate() {
+            assert_eq!(s.to_bits(), levy(&mut b, sigma).to_bits(), "entry {k}");
+        }
+        // Both generators end in the same state.
+        assert_eq!(normal(&mut a).to_bits(), normal(&mut b).to_bits());
+    }
+
+    /// The quantile `q` of the sorted sample `v`.
+    fn quantile(v: &[f64], q: f64) -> f64 {
+        v[((v.len() - 1) as f64 * q).round() as usize]
+    }
+
+    #[test]
+    fn levy_fill_has_mantegnas_distribution() {
+        // Against the textbook generator: two 52-bit normals and `powf`.
+        let sigma = mantegna_sigma(LEVY_CHI);
+        let n = 200_000;
+        let mut rng = crate::optim::rng_from_seed(77);
+        let mut fast = vec![0.0; n];
+        let mut scratch = vec![0.0; n];
+        levy_fill(&mut rng, sigma, &mut fast, &mut scratch);
+        let mut slow: Vec<f64> = (0..n)
+            .map(|_| {
+                let (ra, rb) = (normal(&mut rng), normal(&mut rng));
+                0.01 * ra * sigma / rb.abs().powf(1.0 / LEVY_CHI)
+            })
+            .collect();
+        assert!(fast.iter().all(|s| s.is_finite()));
+        let negative = fast.iter().filter(|s| **s < 0.0).count() as f64 / n as f64;
+        assert!((negative - 0.5).abs() < 0.005, "{negative}");
+        for v in [&mut fast, &mut slow] {
+            for s in v.iter_mut() {
+                *s = s.abs();
+            }
+            v.sort_unstable_by(f64::total_cmp);
+        }
+        for q in [0.1, 0.25, 0.5, 0.75, 0.9, 0.99] {
+            let (f, s) = (quantile(&fast, q), quantile(&slow, q));
+            // Sampling error: below 0.4 % in the body, 1.2 % at 0.99 (seed 77).
+            let tol = if q < 0.95 { 0.01 } else { 0.03 };
+            assert!(((f - s) / s).abs() < tol, "quantile {q}: {f} vs {s}");
+        }
+    }
+
+    #[test]
+    fn choose_dims_picks_z_distinct_dimensions_uniformly() {
+        let d = 7;
+        let mut rng = crate::optim::rng_from_seed(9);
+        let mut perm: Vec<usize> = (0..d).collect();
+        let trials = 20_000;
+        for z in 0..=d + 1 {
+            let mut hits = vec![0usize; d];
+            for _ in 0..trials {
+                let r = choose_dims(&mut rng, &mut perm, z);
+                assert_eq!(r.len(), z.min(d));
+                for &k in &perm[r] {
+                    hits[k] += 1;
+                }
+                let mut sorted = perm.clone();
+                sorted.sort_unstable();
+                assert_eq!(sorted, (0..d).collect::<Vec<_>>(), "still a permutation");
+            }
+            // Each dimension is chosen with probability z/d, and never twice
+            // in one draw (the hits of a draw sum to z).
+            assert_eq!(hits.iter().sum::<usize>(), trials * z.min(d));
+            let p = z.min(d) as f64 / d as f64;
+            for (k, &h) in hits.iter().enumerate() {
+                let f = h as f64 / trials as f64;
+                assert!((f - p).abs() < 0.015, "z = {z}, dim {k}: {f} vs {p}");
+            }
+        }
     }
 }

@@ -165,9 +165,9 @@ impl Fwa {
                 self.pool.copy_within(i * d..(i + 1) * d, slot * d);
                 let x = &mut self.pool[slot * d..(slot + 1) * d];
                 let z = ((d as f64) * unif(rng)).round() as usize;
-                super::common::choose_dims(rng, &mut self.perm, z);
+                let dims = super::common::choose_dims(rng, &mut self.perm, z);
                 let h = self.amps[i] * (2.0 * unif(rng) - 1.0);
-                for &k in &self.perm[..z.min(d)] {
+                for &k in &self.perm[dims] {
                     x[k] = modular(x[k] + h * self.width[k], lo[k], hi[k]);
                 }
                 match self.ev.eval(obj, x) {
@@ -188,9 +188,9 @@ impl Fwa {
             self.pool.copy_within(i * d..(i + 1) * d, slot * d);
             let x = &mut self.pool[slot * d..(slot + 1) * d];
             let z = ((d as f64) * unif(rng)).round() as usize;
-            super::common::choose_dims(rng, &mut self.perm, z);
+            let dims = super::common::choose_dims(rng, &mut self.perm, z);
             let g = 1.0 + normal(rng);
-            for &k in &self.perm[..z.min(d)] {
+            for &k in &self.perm[dims] {
                 x[k] = modular(x[k] * g, lo[k], hi[k]);
             }
             if let Some(c) = self.ev.eval(obj, x) {

@@ -543,9 +543,9 @@ impl Mlotfwa {
                 let x = &mut self.pool[slot * d..(slot + 1) * d];
                 x.copy_from_slice(src);
                 let z = ((d as f64) * unif(rng)).round().max(1.0) as usize;
-                choose_dims(rng, &mut self.perm, z);
+                let dims = choose_dims(rng, &mut self.perm, z);
                 let amp = self.amps[i];
-                let z = z.min(d);
+                let z = dims.len();
                 levy_fill(
                     rng,
                     self.sigma,
@@ -553,7 +553,7 @@ impl Mlotfwa {
                     &mut self.scratch[..z],
                 );
                 let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
-                for (&k, &l) in self.perm[..z].iter().zip(&self.steps[..z]) {
+                for (&k, &l) in self.perm[dims].iter().zip(&self.steps[..z]) {
                     x[k] = reflect(x[k] + amp * self.width[k] * l, lo[k], hi[k]);
                 }
                 match self.ev.eval(obj, x) {
@@ -621,9 +621,9 @@ impl Mlotfwa {
                 }
                 GaussianMutation::TowardBest => {
                     let z = ((d as f64) * unif(rng)).round().max(1.0) as usize;
-                    choose_dims(rng, &mut self.perm, z);
+                    let dims = choose_dims(rng, &mut self.perm, z);
                     let e = normal(rng);
-                    for &k in &self.perm[..z.min(d)] {
+                    for &k in &self.perm[dims] {
                         x[k] = reflect(x[k] + (best[k] - x[k]) * e, lo[k], hi[k]);
                     }
                 }
