@@ -709,8 +709,20 @@ impl Mlotfwa {
         for q in start..self.pool_len {
             self.rank.push((self.pool_cost[q], q));
         }
-        self.rank.sort_unstable_by(|a, b| total_cmp(*a, *b));
         let k = ((GUIDE_FRACTION * count as f64).round() as usize).clamp(1, count / 2);
+        // Only the k best and the k worst are used, each in sorted order:
+        // two selections and two short sorts give exactly the entries of a
+        // full sort there (the keys (cost, index) are distinct).
+        let cmp = |a: &(f64, usize), b: &(f64, usize)| total_cmp(*a, *b);
+        let r = &mut self.rank[..count];
+        r.select_nth_unstable_by(k - 1, cmp);
+        r[..k].sort_unstable_by(cmp);
+        let tail = &mut r[k..];
+        let split = tail.len() - k;
+        if split > 0 {
+            tail.select_nth_unstable_by(split, cmp);
+        }
+        tail[split..].sort_unstable_by(cmp);
         let slot = self.pool_len;
         let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
         let (head, tail) = self.pool.split_at_mut(slot * d);
