@@ -166,6 +166,10 @@ pub enum GaussianMutation {
 /// firework's explosion sparks.
 pub const GUIDE_FRACTION: f64 = 0.2;
 
+/// Up to this many sparks the guided spark sorts them all; beyond, it
+/// selects its best and worst (the same entries).
+const GUIDE_SORT_MAX: usize = 20;
+
 /// dynFWA's amplification of the core amplitude after an improvement (1.2).
 pub const CORE_AMPLIFICATION: f64 = 1.2;
 /// dynFWA's reduction of the core amplitude otherwise (0.9).
@@ -392,6 +396,27 @@ fn clampc(j: f64, ymax: f64) -> f64 {
 #[inline]
 fn total_cmp(a: (f64, usize), b: (f64, usize)) -> std::cmp::Ordering {
     a.0.total_cmp(&b.0).then(a.1.cmp(&b.1))
+}
+
+/// Insert `key` into `kept`, the at most `n` smallest keys seen so far in
+/// ascending [`total_cmp`] order, if it belongs there (`kept` has capacity
+/// for `n + 1`, so this never allocates).
+#[inline]
+fn keep_smallest(kept: &mut Vec<(f64, usize)>, n: usize, key: (f64, usize)) {
+    use std::cmp::Ordering::Less;
+    if kept.len() == n {
+        match kept.last() {
+            Some(&last) if total_cmp(key, last) == Less => {
+                kept.pop();
+            }
+            _ => return,
+        }
+    }
+    let mut at = kept.len();
+    while at > 0 && total_cmp(key, kept[at - 1]) == Less {
+        at -= 1;
+    }
+    kept.insert(at, key);
 }
 
 /// MLoTFWA with its workspace (see the module docs).
@@ -641,19 +666,17 @@ impl Mlotfwa {
             }
         }
 
-        // 3. Elitist selection of the n best of fireworks + sparks.
+        // 3. Elitist selection of the n best of fireworks + sparks, in one
+        // pass keeping the n smallest keys (cost, index) sorted: a candidate
+        // costs one comparison unless it enters them. The keys are distinct,
+        // so this is the first n of a full sort.
         self.order.clear();
         for (i, &c) in self.fw_cost.iter().enumerate() {
-            self.order.push((c, i));
+            keep_smallest(&mut self.order, n, (c, i));
         }
         for (q, &c) in self.pool_cost[..self.pool_len].iter().enumerate() {
-            self.order.push((c, n + q));
+            keep_smallest(&mut self.order, n, (c, n + q));
         }
-        if self.order.len() > n {
-            self.order
-                .select_nth_unstable_by(n - 1, |a, b| total_cmp(*a, *b));
-        }
-        self.order[..n].sort_unstable_by(|a, b| total_cmp(*a, *b));
         for j in 0..n {
             let (c, s) = self.order[j];
             let dst = &mut self.new_fw[j * d..(j + 1) * d];
@@ -710,19 +733,25 @@ impl Mlotfwa {
             self.rank.push((self.pool_cost[q], q));
         }
         let k = ((GUIDE_FRACTION * count as f64).round() as usize).clamp(1, count / 2);
-        // Only the k best and the k worst are used, each in sorted order:
-        // two selections and two short sorts give exactly the entries of a
-        // full sort there (the keys (cost, index) are distinct).
+        // Only the k best and the k worst are used, each in sorted order.
+        // Beyond a few dozen sparks two selections and two short sorts are
+        // cheaper than a full sort and give exactly its entries there (the
+        // keys (cost, index) are distinct); below, the sort's insertion
+        // sort is the cheaper.
         let cmp = |a: &(f64, usize), b: &(f64, usize)| total_cmp(*a, *b);
         let r = &mut self.rank[..count];
-        r.select_nth_unstable_by(k - 1, cmp);
-        r[..k].sort_unstable_by(cmp);
-        let tail = &mut r[k..];
-        let split = tail.len() - k;
-        if split > 0 {
-            tail.select_nth_unstable_by(split, cmp);
+        if count <= GUIDE_SORT_MAX {
+            r.sort_unstable_by(cmp);
+        } else {
+            r.select_nth_unstable_by(k - 1, cmp);
+            r[..k].sort_unstable_by(cmp);
+            let tail = &mut r[k..];
+            let split = tail.len() - k;
+            if split > 0 {
+                tail.select_nth_unstable_by(split, cmp);
+            }
+            tail[split..].sort_unstable_by(cmp);
         }
-        tail[split..].sort_unstable_by(cmp);
         let slot = self.pool_len;
         let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
         let (head, tail) = self.pool.split_at_mut(slot * d);
