@@ -49,6 +49,56 @@ fn csv_columns_plot_and_thread_independence() {
     assert!(a.path().join("convergence.png").metadata().unwrap().len() > 1000);
     assert!(a.path().join("convergence-paper.png").exists());
     assert!(a.path().join("table7.md").exists());
+    // runs.csv: one line per run, whose best costs and evaluations give the
+    // table's means bit for bit, with the documented seeds.
+    let runs = std::fs::read_to_string(a.path().join("runs.csv")).unwrap();
+    let mut lines = runs.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "algorithm,function,budget,run,seed,best_cost,evals,seconds,cpu_seconds"
+    );
+    let recs: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(recs.len(), 20 * 3);
+    for row in &ra {
+        let mine: Vec<&Vec<&str>> = recs
+            .iter()
+            .filter(|r| r[0] == row.algorithm && r[1] == row.function && r[2] == row.budget)
+            .collect();
+        assert_eq!(mine.len(), 3);
+        let costs: Vec<f64> = mine.iter().map(|r| r[5].parse().unwrap()).collect();
+        let mean = costs.iter().sum::<f64>() / 3.0;
+        assert_eq!(
+            mean.to_bits(),
+            row.mean.to_bits(),
+            "{}/{}",
+            row.algorithm,
+            row.function
+        );
+        let evals = mine
+            .iter()
+            .map(|r| r[6].parse::<f64>().unwrap())
+            .sum::<f64>()
+            / 3.0;
+        assert_eq!(evals.to_bits(), row.evals.to_bits());
+        for (k, r) in mine.iter().enumerate() {
+            assert_eq!(r[3], k.to_string());
+            assert!(r[7].parse::<f64>().unwrap() > 0.0);
+        }
+    }
+    // Run r of a problem has one seed for every algorithm and budget, and
+    // the runs of a problem have different seeds.
+    for r in &recs {
+        let same = recs.iter().filter(|q| q[1] == r[1] && q[3] == r[3]);
+        assert!(same.clone().all(|q| q[4] == r[4]));
+        let other = recs.iter().filter(|q| q[1] == r[1] && q[3] != r[3]);
+        assert!(other.clone().all(|q| q[4] != r[4]));
+    }
+    // Two threads: the same runs, line for line (times aside).
+    let runs_b = std::fs::read_to_string(b.path().join("runs.csv")).unwrap();
+    for (x, y) in runs.lines().zip(runs_b.lines()) {
+        let (x, y): (Vec<&str>, Vec<&str>) = (x.split(',').collect(), y.split(',').collect());
+        assert_eq!(x[..7], y[..7]);
+    }
     // A subset of the problems reproduces the same runs.
     let c = tempfile::tempdir().unwrap();
     let mut o = opts(c.path().to_path_buf(), 2);

@@ -5,7 +5,9 @@
 //! deviation over the runs, evaluations and seconds per run, and the optimizer's
 //! own overhead per evaluation.
 //!
-//! Writes `DIR/table7.csv`, `DIR/table7.md` and `DIR/convergence.png` (median
+//! Writes `DIR/table7.csv`, `DIR/table7.md`, `DIR/runs.csv` (every run's
+//! final best cost, evaluations and times, with its seed, so distributions
+//! beyond the table's moments can be read) and `DIR/convergence.png` (median
 //! best cost vs evaluations, log scale; one more `convergence-<budget>.png` per
 //! extra budget). Results do not depend on `--threads`: run r of every problem
 //! uses its own seed.
@@ -285,6 +287,7 @@ pub fn run(opts: &BenchOptions) -> crate::Result<Vec<Row>> {
     opts.config.validate()?;
     let cfg = opts.config.clone();
     let mut rows = Vec::new();
+    let mut runs: Vec<RunRecord> = Vec::new();
     let mut timing = String::new();
     for &budget in &opts.budgets {
         let n_algs = opts.algorithms.len() + usize::from(opts.with_peers);
@@ -355,6 +358,19 @@ pub fn run(opts: &BenchOptions) -> crate::Result<Vec<Row>> {
                 let outs: Vec<&JobOut> = (0..opts.runs)
                     .filter_map(|r| results[(a * problems.len() + p) * opts.runs + r].as_ref())
                     .collect();
+                for (r, o) in outs.iter().enumerate() {
+                    runs.push(RunRecord {
+                        algorithm: name.to_string(),
+                        function: prob.name(),
+                        budget: budget.label(),
+                        run: r,
+                        seed: run_seed(opts.seed, seed_index[p], r),
+                        cost: o.cost,
+                        evals: o.evals,
+                        seconds: o.seconds,
+                        cpu_seconds: o.cpu_seconds,
+                    });
+                }
                 rows.push(aggregate(name, prob, budget, &outs, obj_ns[p], step));
             }
         }
@@ -372,6 +388,7 @@ pub fn run(opts: &BenchOptions) -> crate::Result<Vec<Row>> {
         let _ = writeln!(timing, "* {line}");
     }
     write_csv(&opts.out.join("table7.csv"), &rows)?;
+    write_runs_csv(&opts.out.join("runs.csv"), &runs)?;
     let md = format!("{}\n{timing}", markdown(&rows, &opts.budgets));
     std::fs::write(opts.out.join("table7.md"), &md)
         .map_err(|e| crate::Error::io(opts.out.join("table7.md"), e))?;
@@ -593,6 +610,50 @@ fn write_csv(path: &Path, rows: &[Row]) -> crate::Result<()> {
             format!("{:.1}", r.evals),
             format!("{:.6e}", r.seconds),
             format!("{:.1}", r.overhead_ns),
+        ])
+        .map_err(|e| csv_err(path, e))?;
+    }
+    w.flush().map_err(|e| crate::Error::io(path, e))
+}
+
+/// One run of `DIR/runs.csv`.
+struct RunRecord {
+    algorithm: String,
+    function: String,
+    budget: String,
+    run: usize,
+    seed: u64,
+    cost: f64,
+    evals: u64,
+    seconds: f64,
+    cpu_seconds: f64,
+}
+
+fn write_runs_csv(path: &Path, runs: &[RunRecord]) -> crate::Result<()> {
+    let mut w = csv::Writer::from_path(path).map_err(|e| csv_err(path, e))?;
+    w.write_record([
+        "algorithm",
+        "function",
+        "budget",
+        "run",
+        "seed",
+        "best_cost",
+        "evals",
+        "seconds",
+        "cpu_seconds",
+    ])
+    .map_err(|e| csv_err(path, e))?;
+    for r in runs {
+        w.write_record([
+            r.algorithm.clone(),
+            r.function.clone(),
+            r.budget.clone(),
+            r.run.to_string(),
+            r.seed.to_string(),
+            format!("{:e}", r.cost),
+            r.evals.to_string(),
+            format!("{:.6e}", r.seconds),
+            format!("{:.6e}", r.cpu_seconds),
         ])
         .map_err(|e| csv_err(path, e))?;
     }

@@ -36,7 +36,7 @@ pub enum Command {
         scenario: std::path::PathBuf,
     },
     /// Benchmark the optimizers on the paper's Table 7 functions and their
-    /// shifted forms; writes DIR/table7.csv, DIR/table7.md, DIR/convergence.png.
+    /// shifted forms; writes DIR/table7.csv, DIR/table7.md, DIR/runs.csv (every run), DIR/convergence.png.
     BenchOptimizers {
         /// Runs per algorithm and function.
         #[arg(long, default_value_t = 50)]
