@@ -116,3 +116,16 @@ fn csv_columns_plot_and_thread_independence() {
     assert!(Budget::parse_list("evals=0").is_err());
     assert!(Budget::parse_list("fast").is_err());
 }
+
+#[test]
+fn an_unknown_function_is_named_with_the_known_ones() {
+    let d = tempfile::tempdir().unwrap();
+    let mut o = opts(d.path().to_path_buf(), 1);
+    o.functions = Some(vec!["sphere".into(), "spherez".into()]);
+    let e = run(&o).unwrap_err().to_string();
+    assert!(e.contains("--functions"), "{e}");
+    assert!(e.contains("`spherez`"), "{e}");
+    assert!(e.contains("griewank_shifted"), "{e}");
+    // Nothing was run or written.
+    assert!(!d.path().join("table7.csv").exists());
+}

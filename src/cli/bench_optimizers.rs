@@ -266,6 +266,12 @@ pub fn run(opts: &BenchOptions) -> crate::Result<Vec<Row>> {
     // (`--functions`) reproduces the same runs.
     let all_names: Vec<String> = problems.iter().map(Problem::name).collect();
     if let Some(f) = &opts.functions {
+        if let Some(bad) = f.iter().find(|n| !all_names.contains(n)) {
+            return Err(crate::Error::input(
+                "--functions",
+                format!("unknown function `{bad}` (known: {})", all_names.join(", ")),
+            ));
+        }
         problems.retain(|p| f.iter().any(|n| *n == p.name()));
         if problems.is_empty() {
             return Err(crate::Error::input(
