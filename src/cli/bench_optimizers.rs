@@ -588,38 +588,37 @@ fn aggregate(
 }
 
 fn write_csv(path: &Path, rows: &[Row]) -> crate::Result<()> {
-    let mut w = csv::Writer::from_path(path).map_err(|e| csv_err(path, e))?;
-    w.write_record([
-        "algorithm",
-        "function",
-        "budget",
-        "runs",
-        "mean",
-        "best",
-        "worst",
-        "std",
-        "evals",
-        "seconds",
-        "overhead_ns_per_eval",
-    ])
-    .map_err(|e| csv_err(path, e))?;
-    for r in rows {
-        w.write_record([
-            r.algorithm.clone(),
-            r.function.clone(),
-            r.budget.clone(),
-            r.runs.to_string(),
-            format!("{:e}", r.mean),
-            format!("{:e}", r.best),
-            format!("{:e}", r.worst),
-            format!("{:e}", r.std),
-            format!("{:.1}", r.evals),
-            format!("{:.6e}", r.seconds),
-            format!("{:.1}", r.overhead_ns),
-        ])
-        .map_err(|e| csv_err(path, e))?;
-    }
-    w.flush().map_err(|e| crate::Error::io(path, e))
+    write_records(
+        path,
+        &[
+            "algorithm",
+            "function",
+            "budget",
+            "runs",
+            "mean",
+            "best",
+            "worst",
+            "std",
+            "evals",
+            "seconds",
+            "overhead_ns_per_eval",
+        ],
+        rows.iter().map(|r| {
+            [
+                r.algorithm.clone(),
+                r.function.clone(),
+                r.budget.clone(),
+                r.runs.to_string(),
+                format!("{:e}", r.mean),
+                format!("{:e}", r.best),
+                format!("{:e}", r.worst),
+                format!("{:e}", r.std),
+                format!("{:.1}", r.evals),
+                format!("{:.6e}", r.seconds),
+                format!("{:.1}", r.overhead_ns),
+            ]
+        }),
+    )
 }
 
 /// One run of `DIR/runs.csv`.
@@ -636,32 +635,45 @@ struct RunRecord {
 }
 
 fn write_runs_csv(path: &Path, runs: &[RunRecord]) -> crate::Result<()> {
+    write_records(
+        path,
+        &[
+            "algorithm",
+            "function",
+            "budget",
+            "run",
+            "seed",
+            "best_cost",
+            "evals",
+            "seconds",
+            "cpu_seconds",
+        ],
+        runs.iter().map(|r| {
+            [
+                r.algorithm.clone(),
+                r.function.clone(),
+                r.budget.clone(),
+                r.run.to_string(),
+                r.seed.to_string(),
+                format!("{:e}", r.cost),
+                r.evals.to_string(),
+                format!("{:.6e}", r.seconds),
+                format!("{:.6e}", r.cpu_seconds),
+            ]
+        }),
+    )
+}
+
+/// Write a CSV file: the header line, then one line per record.
+fn write_records<const N: usize>(
+    path: &Path,
+    header: &[&str; N],
+    records: impl Iterator<Item = [String; N]>,
+) -> crate::Result<()> {
     let mut w = csv::Writer::from_path(path).map_err(|e| csv_err(path, e))?;
-    w.write_record([
-        "algorithm",
-        "function",
-        "budget",
-        "run",
-        "seed",
-        "best_cost",
-        "evals",
-        "seconds",
-        "cpu_seconds",
-    ])
-    .map_err(|e| csv_err(path, e))?;
-    for r in runs {
-        w.write_record([
-            r.algorithm.clone(),
-            r.function.clone(),
-            r.budget.clone(),
-            r.run.to_string(),
-            r.seed.to_string(),
-            format!("{:e}", r.cost),
-            r.evals.to_string(),
-            format!("{:.6e}", r.seconds),
-            format!("{:.6e}", r.cpu_seconds),
-        ])
-        .map_err(|e| csv_err(path, e))?;
+    w.write_record(header).map_err(|e| csv_err(path, e))?;
+    for r in records {
+        w.write_record(&r).map_err(|e| csv_err(path, e))?;
     }
     w.flush().map_err(|e| crate::Error::io(path, e))
 }
