@@ -201,8 +201,49 @@ pub fn index(rng: &mut Rng, n: usize) -> usize {
 /// draws further full words. The arithmetic runs in a separate
 /// dependency-free loop that the processor can pipeline. `scratch` must be
 /// at least as long as `steps`.
+///
+/// On x86-64 processors with AVX2 and BMI2 ([`fast_simd`]) this runs a copy
+/// compiled for them: the same IEEE operations, so the same bits.
 #[inline]
 pub fn levy_fill(rng: &mut Rng, sigma: f64, steps: &mut [f64], scratch: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if fast_simd() {
+        #[allow(unsafe_code)]
+        // SAFETY: the processor supports AVX2 and BMI2 (`fast_simd`).
+        unsafe {
+            levy_fill_avx2(rng, sigma, steps, scratch)
+        };
+        return;
+    }
+    levy_fill_inline(rng, sigma, steps, scratch);
+}
+
+/// Whether this x86-64 processor has AVX2 and BMI2, for which the hot loops
+/// have a copy compiled (the same arithmetic, four vector lanes instead of
+/// two and non-destructive shifts). Always `false` elsewhere.
+#[inline]
+pub fn fast_simd() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("bmi2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[allow(unsafe_code)]
+#[target_feature(enable = "avx2,bmi2")]
+unsafe fn levy_fill_avx2(rng: &mut Rng, sigma: f64, steps: &mut [f64], scratch: &mut [f64]) {
+    levy_fill_inline(rng, sigma, steps, scratch);
+}
+
+/// [`levy_fill`] without the dispatch, always inlined, so that a caller
+/// compiled for AVX2 and BMI2 gets the loops compiled for them too.
+#[inline(always)]
+pub(crate) fn levy_fill_inline(rng: &mut Rng, sigma: f64, steps: &mut [f64], scratch: &mut [f64]) {
     use rand::Rng as _;
     let z = ziggurat();
     let c = 0.01 * sigma;
@@ -690,6 +731,26 @@ mod tests {
             assert_eq!(s.to_bits(), levy(&mut b, sigma).to_bits(), "entry {k}");
         }
         // Both generators end in the same state.
+        assert_eq!(normal(&mut a).to_bits(), normal(&mut b).to_bits());
+    }
+
+    #[test]
+    fn levy_fill_dispatched_and_portable_agree_bit_for_bit() {
+        // `levy_fill` takes the AVX2/BMI2 copy where the processor has
+        // them; `levy_fill_inline` here is compiled for the baseline.
+        let sigma = mantegna_sigma(LEVY_CHI);
+        let (mut a, mut b) = (
+            crate::optim::rng_from_seed(11),
+            crate::optim::rng_from_seed(11),
+        );
+        for len in [1, 3, 15, 30, 1000] {
+            let (mut s1, mut t1) = (vec![0.0; len], vec![0.0; len]);
+            let (mut s2, mut t2) = (vec![0.0; len], vec![0.0; len]);
+            levy_fill(&mut a, sigma, &mut s1, &mut t1);
+            levy_fill_inline(&mut b, sigma, &mut s2, &mut t2);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&s1), bits(&s2), "length {len}");
+        }
         assert_eq!(normal(&mut a).to_bits(), normal(&mut b).to_bits());
     }
 

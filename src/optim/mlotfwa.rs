@@ -62,8 +62,8 @@
 //!   21(1) (GFWA's guided spark, σ = 0.2).
 
 use super::common::{
-    check_inputs, choose_dims, index, initial_point, levy_fill, mantegna_sigma, normal, reflect,
-    unif, uniform_point, Evaluator, LEVY_CHI,
+    check_inputs, choose_dims, fast_simd, index, initial_point, levy_fill_inline, mantegna_sigma,
+    normal, reflect, unif, uniform_point, Evaluator, LEVY_CHI,
 };
 use super::{Bounds, Objective, Optimizer, Rng, SolveReport};
 
@@ -165,10 +165,6 @@ pub enum GaussianMutation {
 /// GFWA's σ: the guided spark uses the best and the worst 20 % of a
 /// firework's explosion sparks.
 pub const GUIDE_FRACTION: f64 = 0.2;
-
-/// Up to this many sparks the guided spark sorts them all; beyond, it
-/// selects its best and worst (the same entries).
-const GUIDE_SORT_MAX: usize = 20;
 
 /// dynFWA's amplification of the core amplitude after an improvement (1.2).
 pub const CORE_AMPLIFICATION: f64 = 1.2;
@@ -419,6 +415,27 @@ fn keep_smallest(kept: &mut Vec<(f64, usize)>, n: usize, key: (f64, usize)) {
     kept.insert(at, key);
 }
 
+/// Insert `key` into `kept`, the at most `n` largest keys seen so far in
+/// descending [`total_cmp`] order, if it belongs there (the mirror of
+/// [`keep_smallest`]; capacity `n + 1`, so this never allocates).
+#[inline]
+fn keep_largest(kept: &mut Vec<(f64, usize)>, n: usize, key: (f64, usize)) {
+    use std::cmp::Ordering::Greater;
+    if kept.len() == n {
+        match kept.last() {
+            Some(&last) if total_cmp(key, last) == Greater => {
+                kept.pop();
+            }
+            _ => return,
+        }
+    }
+    let mut at = kept.len();
+    while at > 0 && total_cmp(key, kept[at - 1]) == Greater {
+        at -= 1;
+    }
+    kept.insert(at, key);
+}
+
 /// MLoTFWA with its workspace (see the module docs).
 #[derive(Debug, Clone)]
 pub struct Mlotfwa {
@@ -439,6 +456,7 @@ pub struct Mlotfwa {
     pool_len: usize,
     order: Vec<(f64, usize)>,
     rank: Vec<(f64, usize)>,
+    worst: Vec<(f64, usize)>,
     counts: Vec<usize>,
     amps: Vec<f64>,
     predicted: Vec<f64>,
@@ -448,6 +466,9 @@ pub struct Mlotfwa {
     steps: Vec<f64>,
     scratch: Vec<f64>,
     ev: Evaluator,
+    /// Whether generations run the copy compiled for AVX2 and BMI2
+    /// ([`fast_simd`], detected at construction; the same results bit for bit).
+    simd: bool,
 }
 
 impl Mlotfwa {
@@ -489,7 +510,8 @@ impl Mlotfwa {
             pool_parent: vec![0; cap],
             pool_len: 0,
             order: Vec::with_capacity(n + cap),
-            rank: Vec::with_capacity(params.max_sparks_per_firework()),
+            rank: Vec::with_capacity(params.max_sparks_per_firework() + 1),
+            worst: Vec::with_capacity(params.max_sparks_per_firework() + 1),
             counts: vec![0; n],
             amps: vec![0.0; n],
             predicted: vec![0.0; n],
@@ -499,6 +521,7 @@ impl Mlotfwa {
             steps: vec![0.0; d],
             scratch: vec![0.0; d],
             ev,
+            simd: fast_simd(),
             bounds,
             params,
         })
@@ -519,7 +542,31 @@ impl Mlotfwa {
         &self.grades
     }
 
+    /// One generation: on x86-64 processors with AVX2 and BMI2 a copy
+    /// compiled for them (the same IEEE operations — no fused multiply-add —
+    /// so the same bits; a test compares the two).
     fn generation(&mut self, obj: &mut dyn Objective, rng: &mut Rng) {
+        #[cfg(target_arch = "x86_64")]
+        if self.simd {
+            #[allow(unsafe_code)]
+            // SAFETY: the processor supports AVX2 and BMI2 (`fast_simd`).
+            unsafe {
+                self.generation_avx2(obj, rng)
+            };
+            return;
+        }
+        self.generation_body(obj, rng);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[allow(unsafe_code)]
+    #[target_feature(enable = "avx2,bmi2")]
+    unsafe fn generation_avx2(&mut self, obj: &mut dyn Objective, rng: &mut Rng) {
+        self.generation_body(obj, rng);
+    }
+
+    #[inline(always)]
+    fn generation_body(&mut self, obj: &mut dyn Objective, rng: &mut Rng) {
         let d = self.bounds.dim();
         let n = self.params.fireworks;
         let p = self.ev.progress();
@@ -571,7 +618,7 @@ impl Mlotfwa {
                 let dims = choose_dims(rng, &mut self.perm, z);
                 let amp = self.amps[i];
                 let z = dims.len();
-                levy_fill(
+                levy_fill_inline(
                     rng,
                     self.sigma,
                     &mut self.steps[..z],
@@ -728,29 +775,18 @@ impl Mlotfwa {
         if self.ev.stopped() {
             return None;
         }
-        self.rank.clear();
-        for q in start..self.pool_len {
-            self.rank.push((self.pool_cost[q], q));
-        }
         let k = ((GUIDE_FRACTION * count as f64).round() as usize).clamp(1, count / 2);
-        // Only the k best and the k worst are used, each in sorted order.
-        // Beyond a few dozen sparks two selections and two short sorts are
-        // cheaper than a full sort and give exactly its entries there (the
-        // keys (cost, index) are distinct); below, the sort's insertion
-        // sort is the cheaper.
-        let cmp = |a: &(f64, usize), b: &(f64, usize)| total_cmp(*a, *b);
-        let r = &mut self.rank[..count];
-        if count <= GUIDE_SORT_MAX {
-            r.sort_unstable_by(cmp);
-        } else {
-            r.select_nth_unstable_by(k - 1, cmp);
-            r[..k].sort_unstable_by(cmp);
-            let tail = &mut r[k..];
-            let split = tail.len() - k;
-            if split > 0 {
-                tail.select_nth_unstable_by(split, cmp);
-            }
-            tail[split..].sort_unstable_by(cmp);
+        // Only the k best and the k worst are used, the best in ascending
+        // and the worst in descending order: one pass keeps each set sorted
+        // (a spark costs a comparison or two unless it enters one). The keys
+        // (cost, index) are distinct, so these are exactly the first and the
+        // last k entries of a full sort.
+        self.rank.clear();
+        self.worst.clear();
+        for q in start..self.pool_len {
+            let key = (self.pool_cost[q], q);
+            keep_smallest(&mut self.rank, k, key);
+            keep_largest(&mut self.worst, k, key);
         }
         let slot = self.pool_len;
         let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
@@ -760,7 +796,7 @@ impl Mlotfwa {
         let inv = 1.0 / k as f64;
         for t in 0..k {
             let good = self.rank[t].1;
-            let bad = self.rank[count - 1 - t].1;
+            let bad = self.worst[t].1;
             for j in 0..d {
                 x[j] += (head[good * d + j] - head[bad * d + j]) * inv;
             }
@@ -1039,6 +1075,39 @@ mod tests {
     }
 
     #[test]
+    fn kept_keys_are_the_ends_of_a_full_sort() {
+        // Costs with ties, infinities and NaN; the index breaks ties.
+        let mut rng = rng_from_seed(3);
+        for len in [2, 5, 12, 50] {
+            let keys: Vec<(f64, usize)> = (0..len)
+                .map(|q| {
+                    let c = match index(&mut rng, 8) {
+                        0 => f64::INFINITY,
+                        1 => f64::NAN,
+                        r => (r % 3) as f64,
+                    };
+                    (c, q)
+                })
+                .collect();
+            let mut sorted = keys.clone();
+            sorted.sort_unstable_by(|a, b| total_cmp(*a, *b));
+            for k in 1..=len / 2 {
+                let (mut lo, mut hi) = (Vec::with_capacity(k + 1), Vec::with_capacity(k + 1));
+                for &key in &keys {
+                    keep_smallest(&mut lo, k, key);
+                    keep_largest(&mut hi, k, key);
+                }
+                let bits = |v: &[(f64, usize)]| {
+                    v.iter().map(|&(c, q)| (c.to_bits(), q)).collect::<Vec<_>>()
+                };
+                assert_eq!(bits(&lo), bits(&sorted[..k]), "len {len}, k {k}");
+                let top: Vec<_> = sorted[len - k..].iter().rev().copied().collect();
+                assert_eq!(bits(&hi), bits(&top), "len {len}, k {k}");
+            }
+        }
+    }
+
+    #[test]
     fn every_variant_stays_in_the_box_is_deterministic_and_converges() {
         let b = Bounds::new(
             vec![-3.0, -5.0, 0.5, -1.0, -2.0, -4.0, -1.0, -3.0, -2.0, -1.0],
@@ -1088,6 +1157,38 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    #[test]
+    fn the_simd_copy_gives_the_portable_results_bit_for_bit() {
+        // On a processor without AVX2 and BMI2 both runs take the portable
+        // path and the test is trivially true; CI's machines have them.
+        use crate::optim::benchmarks::{Function, Problem};
+        for (function, variant) in [
+            (Function::Rosenbrock, MlotfwaParams::default()),
+            (Function::Griewank, MlotfwaParams::default()),
+            (
+                Function::Rastrigin,
+                MlotfwaParams {
+                    gaussian_mutation: GaussianMutation::TowardBest,
+                    amplitude_schedule: AmplitudeSchedule::Efwa,
+                    ..MlotfwaParams::default()
+                },
+            ),
+        ] {
+            let mut problem = Problem::new(function, true, 10);
+            let bounds = problem.bounds().unwrap();
+            let limits = Limits::evaluations(20_000);
+            let mut runs = Vec::new();
+            for simd in [fast_simd(), false] {
+                let mut opt = Mlotfwa::new(bounds.clone(), variant).unwrap();
+                opt.simd = simd;
+                let mut rng = rng_from_seed(7);
+                let r = opt.solve(&mut problem, &limits, &mut rng, None).unwrap();
+                runs.push((r.best_cost.to_bits(), r.evaluations, opt.best_x().to_vec()));
+            }
+            assert_eq!(runs[0], runs[1], "{function:?}");
         }
     }
 
