@@ -624,9 +624,14 @@ impl Mlotfwa {
                     &mut self.steps[..z],
                     &mut self.scratch[..z],
                 );
-                let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
+                // All four rows have length d, so one bounds check per
+                // coordinate covers the four accesses.
+                let (lo, hi) = (&self.bounds.lower()[..d], &self.bounds.upper()[..d]);
+                let width = &self.width[..d];
                 for (&k, &l) in self.perm[dims].iter().zip(&self.steps[..z]) {
-                    x[k] = reflect(x[k] + amp * self.width[k] * l, lo[k], hi[k]);
+                    if k < d {
+                        x[k] = reflect(x[k] + amp * width[k] * l, lo[k], hi[k]);
+                    }
                 }
                 match self.ev.eval(obj, x) {
                     Some(c) => {
