@@ -20,8 +20,8 @@
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698 — Section 4.1 parameters.
 
 use crate::optim::{
-    Algorithm, AmplitudeSchedule, FwaParams, GaussianMutation, GwoParams, Limits, LotfwaParams,
-    MlotfwaParams, PsoParams,
+    Algorithm, AmplitudeSchedule, FwaParams, GaussianMutation, GwoParams, LevySampler, Limits,
+    LotfwaParams, MlotfwaParams, PsoParams,
 };
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
@@ -83,6 +83,9 @@ pub struct OptimizerConfig {
     pub core_reduction: f64,
     /// MLoTFWA: add GFWA's guided spark to each firework's explosion (true).
     pub guided_sparks: bool,
+    /// MLoTFWA: how the Lévy steps are drawn, `pair` or `ziggurat` (the
+    /// same distribution).
+    pub levy_sampler: LevySampler,
     /// FWA spark-count lower bound a (0.04).
     pub fwa_spark_min_fraction: f64,
     /// FWA spark-count upper bound b (1.0).
@@ -139,6 +142,7 @@ impl Default for OptimizerConfig {
             core_amplification: m.core_amplification,
             core_reduction: m.core_reduction,
             guided_sparks: m.guided_sparks,
+            levy_sampler: m.levy_sampler,
             fwa_spark_min_fraction: f.spark_min_fraction,
             fwa_spark_max_fraction: f.spark_max_fraction,
             fwa_gaussian_sparks: f.gaussian_sparks,
@@ -230,6 +234,7 @@ impl OptimizerConfig {
             core_amplification: self.core_amplification,
             core_reduction: self.core_reduction,
             guided_sparks: self.guided_sparks,
+            levy_sampler: self.levy_sampler,
         }
     }
 

@@ -305,7 +305,7 @@ fn normal32(z: &'static Ziggurat, rng: &mut Rng, w: u32) -> f64 {
 /// The position `u ∈ (−1, 1)` of a 32-bit ziggurat draw: the midpoints of a
 /// 2^24 grid from its high 24 bits, never 0.
 #[inline(always)]
-fn position32(w: u32) -> f64 {
+pub(crate) fn position32(w: u32) -> f64 {
     ((w >> 8) as f64 + 0.5) * (2.0 / (1u32 << 24) as f64) - 1.0
 }
 

@@ -13,7 +13,8 @@
 //!    does not say what it uses). Each spark moves
 //!    `z = max(1, round(d·U(0,1)))` random coordinates by `A_i · w_k · Lévy`
 //!    (w_k the box width in that coordinate, Lévy per Eq. 23 with its factor
-//!    0.01) and is reflected into the box (Eq. 24). Then (default on,
+//!    0.01, drawn by default from a ziggurat of its own density,
+//!    [`super::levy`]) and is reflected into the box (Eq. 24). Then (default on,
 //!    `guided_sparks`) one **guided spark** per firework as in GFWA: the
 //!    firework plus the mean of its best 20 % sparks minus the mean of its
 //!    worst 20 %, reflected into the box.
@@ -116,6 +117,23 @@ pub struct MlotfwaParams {
     /// With the dynamic and success schedules: the core amplitude's factor
     /// otherwise (0.8, [`SUCCESS_REDUCTION`]; dynFWA's is 0.9).
     pub core_reduction: f64,
+    /// How the Lévy steps are drawn (see [`LevySampler`]; `Ziggurat`).
+    pub levy_sampler: LevySampler,
+}
+
+/// How the explosion's Lévy steps (Eq. 23) are drawn: two ways to the same
+/// distribution, with different draws (the default, `Ziggurat`, costs about
+/// a third as much per step; `docs/optimizers.md`, "Speed").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LevySampler {
+    /// Eq. 23 as written: two normal draws (a 32-bit ziggurat draw from each
+    /// half of one 64-bit word) and an inverse cube root per step
+    /// ([`super::common::levy_fill`]).
+    Pair,
+    /// A ziggurat of the step's own density: one 32-bit draw per step on the
+    /// fast path ([`super::levy`]).
+    Ziggurat,
 }
 
 /// How the minimum explosion amplitude (in practice the best firework's
@@ -199,6 +217,7 @@ impl Default for MlotfwaParams {
             success_rate: SUCCESS_RATE,
             core_amplification: CORE_AMPLIFICATION,
             core_reduction: SUCCESS_REDUCTION,
+            levy_sampler: LevySampler::Ziggurat,
         }
     }
 }
@@ -618,12 +637,17 @@ impl Mlotfwa {
                 let dims = choose_dims(rng, &mut self.perm, z);
                 let amp = self.amps[i];
                 let z = dims.len();
-                levy_fill_inline(
-                    rng,
-                    self.sigma,
-                    &mut self.steps[..z],
-                    &mut self.scratch[..z],
-                );
+                match self.params.levy_sampler {
+                    LevySampler::Pair => levy_fill_inline(
+                        rng,
+                        self.sigma,
+                        &mut self.steps[..z],
+                        &mut self.scratch[..z],
+                    ),
+                    LevySampler::Ziggurat => {
+                        super::levy::levy_fill_inline(rng, self.sigma, &mut self.steps[..z]);
+                    }
+                }
                 // All four rows have length d, so one bounds check per
                 // coordinate covers the four accesses.
                 let (lo, hi) = (&self.bounds.lower()[..d], &self.bounds.upper()[..d]);
@@ -1172,6 +1196,13 @@ mod tests {
         use crate::optim::benchmarks::{Function, Problem};
         for (function, variant) in [
             (Function::Rosenbrock, MlotfwaParams::default()),
+            (
+                Function::Ackley,
+                MlotfwaParams {
+                    levy_sampler: LevySampler::Pair,
+                    ..MlotfwaParams::default()
+                },
+            ),
             (Function::Griewank, MlotfwaParams::default()),
             (
                 Function::Rastrigin,

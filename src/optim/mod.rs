@@ -37,6 +37,7 @@ pub mod benchmarks;
 pub mod common;
 pub mod fwa;
 pub mod gwo;
+pub mod levy;
 pub mod lotfwa;
 pub mod mlotfwa;
 pub mod pso;
@@ -44,7 +45,7 @@ pub mod pso;
 pub use fwa::{Fwa, FwaParams};
 pub use gwo::{Gwo, GwoParams};
 pub use lotfwa::{Lotfwa, LotfwaParams};
-pub use mlotfwa::{AmplitudeSchedule, GaussianMutation, Mlotfwa, MlotfwaParams};
+pub use mlotfwa::{AmplitudeSchedule, GaussianMutation, LevySampler, Mlotfwa, MlotfwaParams};
 pub use pso::{Pso, PsoParams};
 
 /// The optimization algorithms behind [`Optimizer`].
