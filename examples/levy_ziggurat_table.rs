@@ -16,13 +16,13 @@ fn main() {
     println!("pub const TAIL_START: f64 = {r:e};");
     println!("/// The common area v of its layers.");
     println!("pub const LAYER_AREA: f64 = {v:e};");
-    println!("/// Its layer edges x[0..={LAYERS}] (see [`layer_edges`]).");
+    println!("/// Its layer edges `x[0..={LAYERS}]` (see [`layer_edges`]).");
     println!("pub const LAYER_EDGES: [f64; {}] = [", LAYERS + 1);
     for e in &x {
         println!("    {e:e},");
     }
     println!("];");
-    println!("/// The density at each edge (0 for the base strip's pseudo-edge x[0]).");
+    println!("/// The density at each edge (0 for the base strip's pseudo-edge `x[0]`).");
     println!("pub const LAYER_DENSITY: [f64; {}] = [", LAYERS + 1);
     for e in &f {
         println!("    {e:e},");

@@ -4,7 +4,7 @@
 pub const TAIL_START: f64 = 5.7311614145229214e1;
 /// The common area v of its layers.
 pub const LAYER_AREA: f64 = 1.976971974080837e-3;
-/// Its layer edges x[0..=256] (see [`layer_edges`]).
+/// Its layer edges `x[0..=256]` (see [`layer_edges`]).
 pub const LAYER_EDGES: [f64; 257] = [
     9.551969645964857e1,
     5.7311614145229214e1,
@@ -264,7 +264,7 @@ pub const LAYER_EDGES: [f64; 257] = [
     2.1642085485463508e-1,
     0e0,
 ];
-/// The density at each edge (0 for the base strip's pseudo-edge x[0]).
+/// The density at each edge (0 for the base strip's pseudo-edge `x[0]`).
 pub const LAYER_DENSITY: [f64; 257] = [
     0e0,
     2.0697008547509263e-5,
