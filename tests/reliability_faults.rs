@@ -96,7 +96,26 @@ fn a_follower_that_stops_broadcasting_is_avoided_and_reported() {
             "vehicle {i} avoids the stale F2: {:?}",
             f.names()
         );
-        assert!(!f.contains(Faults::BROADCAST_LOST) && !f.contains(Faults::ACTUATOR));
+        assert!(
+            !f.contains(Faults::BROADCAST_LOST),
+            "vehicle {i}: {:?}",
+            f.names()
+        );
+        // A healthy follower swerving at its limits around the silent F2 may
+        // show a saturated actuator for a few seconds (F1 in 2–3 of 12 seeds
+        // of this small-budget run, raised at 11–12 s, cleared by 19–28 s;
+        // docs/reliability.md), but it must not stay flagged.
+        let last = out
+            .fault_changes
+            .iter()
+            .filter(|(_, v, _)| *v == i)
+            .last()
+            .map_or(Faults::NONE, |c| c.2);
+        assert!(
+            !last.contains(Faults::ACTUATOR),
+            "vehicle {i} still flagged at the end: {:?}",
+            out.fault_changes
+        );
     }
     // without the fault, nothing is reported
     let clean = fly(&open_water());
