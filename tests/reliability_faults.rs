@@ -108,8 +108,8 @@ fn a_follower_that_stops_broadcasting_is_avoided_and_reported() {
         let last = out
             .fault_changes
             .iter()
-            .filter(|(_, v, _)| *v == i)
-            .last()
+            .rev()
+            .find(|(_, v, _)| *v == i)
             .map_or(Faults::NONE, |c| c.2);
         assert!(
             !last.contains(Faults::ACTUATOR),
