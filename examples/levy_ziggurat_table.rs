@@ -1,6 +1,6 @@
 //! Prints the tables of the Lévy-step ziggurat (`src/optim/levy_table.rs`):
 //! `cargo run --release --example levy_ziggurat_table > src/optim/levy_table.rs`
-//! (about a minute; the tests of `optim::levy` check the result).
+//! (about a second; the tests of `optim::levy` check the result).
 
 use auv_formation::optim::levy::{density, layer_edges, wedge_interpolant, CHEB, LAYERS};
 

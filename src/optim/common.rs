@@ -635,8 +635,40 @@ impl Evaluator {
     }
 }
 
+/// Helpers for the tests of the Lévy steps, here and in [`super::levy`].
+#[cfg(test)]
+pub(crate) mod test_support {
+    use super::{normal, LEVY_CHI};
+    use crate::optim::Rng;
+
+    /// `n` steps of the textbook generator of Eq. 23: two 52-bit normals
+    /// and `powf`.
+    pub fn textbook_steps(rng: &mut Rng, sigma: f64, n: usize) -> Vec<f64> {
+        (0..n)
+            .map(|_| {
+                let (ra, rb) = (normal(rng), normal(rng));
+                0.01 * ra * sigma / rb.abs().powf(1.0 / LEVY_CHI)
+            })
+            .collect()
+    }
+
+    /// Replace every value by its magnitude and sort them ascending.
+    pub fn sort_magnitudes(v: &mut [f64]) {
+        for s in v.iter_mut() {
+            *s = s.abs();
+        }
+        v.sort_unstable_by(f64::total_cmp);
+    }
+
+    /// The quantile `q` of the sorted sample `v`.
+    pub fn quantile(v: &[f64], q: f64) -> f64 {
+        v[((v.len() - 1) as f64 * q).round() as usize]
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    use super::test_support::{quantile, sort_magnitudes, textbook_steps};
     use super::*;
 
     #[test]
@@ -754,11 +786,6 @@ mod tests {
         assert_eq!(normal(&mut a).to_bits(), normal(&mut b).to_bits());
     }
 
-    /// The quantile `q` of the sorted sample `v`.
-    fn quantile(v: &[f64], q: f64) -> f64 {
-        v[((v.len() - 1) as f64 * q).round() as usize]
-    }
-
     #[test]
     fn levy_fill_has_mantegnas_distribution() {
         // Against the textbook generator: two 52-bit normals and `powf`.
@@ -768,21 +795,12 @@ mod tests {
         let mut fast = vec![0.0; n];
         let mut scratch = vec![0.0; n];
         levy_fill(&mut rng, sigma, &mut fast, &mut scratch);
-        let mut slow: Vec<f64> = (0..n)
-            .map(|_| {
-                let (ra, rb) = (normal(&mut rng), normal(&mut rng));
-                0.01 * ra * sigma / rb.abs().powf(1.0 / LEVY_CHI)
-            })
-            .collect();
+        let mut slow = textbook_steps(&mut rng, sigma, n);
         assert!(fast.iter().all(|s| s.is_finite()));
         let negative = fast.iter().filter(|s| **s < 0.0).count() as f64 / n as f64;
         assert!((negative - 0.5).abs() < 0.005, "{negative}");
-        for v in [&mut fast, &mut slow] {
-            for s in v.iter_mut() {
-                *s = s.abs();
-            }
-            v.sort_unstable_by(f64::total_cmp);
-        }
+        sort_magnitudes(&mut fast);
+        sort_magnitudes(&mut slow);
         for q in [0.1, 0.25, 0.5, 0.75, 0.9, 0.99] {
             let (f, s) = (quantile(&fast, q), quantile(&slow, q));
             // Sampling error: below 0.4 % in the body, 1.2 % at 0.99 (seed 77).

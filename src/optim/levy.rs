@@ -140,7 +140,8 @@ fn inverse_density(y: f64, mut lo: f64, mut hi: f64) -> f64 {
 /// the common area `v`, and `x[0..=n]` with `x[0] = v / f(r)` (the base
 /// strip's pseudo-width), `x[1] = r > x[2] > … > x[n] = 0`, each layer
 /// `x[i] (f(x[i+1]) − f(x[i])) = v`. Found by bisection on `r` so that the
-/// top layer closes at `f(0)` (a few seconds; [`LAYER_EDGES`] holds the
+/// top layer closes at `f(0)` (about a second in a release build;
+/// [`LAYER_EDGES`] holds the
 /// result for [`LAYERS`]).
 pub fn layer_edges(n: usize) -> (f64, f64, Vec<f64>) {
     let f0 = density(0.0);
@@ -218,12 +219,6 @@ pub fn wedge_interpolant(lo: f64, hi: f64) -> ([f64; CHEB], f64) {
     (c, 4.0 * err + 1e-14 * density(lo))
 }
 
-/// The gamma law of `r_a²/2` in the tail (shape 5/4).
-fn tail_gamma() -> rand_distr::Gamma<f64> {
-    static G: std::sync::OnceLock<rand_distr::Gamma<f64>> = std::sync::OnceLock::new();
-    *G.get_or_init(|| rand_distr::Gamma::new(1.25, 1.0).expect("a valid shape"))
-}
-
 /// Chebyshev node j of [`CHEB`] on [−1, 1].
 fn cheb_node(j: usize) -> f64 {
     ((j as f64 + 0.5) * std::f64::consts::PI / CHEB as f64).cos()
@@ -259,7 +254,8 @@ fn below_density(i: usize, ax: f64, y: f64) -> bool {
 
 /// A draw of `X` beyond the tail start `r`, made exactly (module docs).
 fn tail_draw(rng: &mut Rng) -> f64 {
-    let gamma = tail_gamma();
+    // The law of r_a²/2 in the tail (shape 5/4).
+    let gamma = rand_distr::Gamma::<f64>::new(1.25, 1.0).expect("a valid shape");
     loop {
         let a = (2.0 * gamma.sample(rng)).sqrt();
         let t = (a / TAIL_START).powf(1.5);
@@ -343,8 +339,7 @@ pub(crate) fn levy_fill_inline(rng: &mut Rng, sigma: f64, steps: &mut [f64]) {
     let n = steps.len();
     let mut k = 0;
     while k < n {
-        let mut rejected = 0u64;
-        let mut pending = false;
+        let mut rejected = None;
         while k + 1 < n {
             let bits = rng.next_u64();
             let (a, b) = (bits as u32, (bits >> 32) as u32);
@@ -352,16 +347,15 @@ pub(crate) fn levy_fill_inline(rng: &mut Rng, sigma: f64, steps: &mut [f64]) {
             let xa = position32(a) * x[ia];
             let xb = position32(b) * x[ib];
             if xa.abs() >= x[ia + 1] || xb.abs() >= x[ib + 1] {
-                rejected = bits;
-                pending = true;
+                rejected = Some(bits);
                 break;
             }
             steps[k] = c * xa;
             steps[k + 1] = c * xb;
             k += 2;
         }
-        if pending {
-            let (xa, xb) = draw_pair_slow(rng, rejected);
+        if let Some(bits) = rejected {
+            let (xa, xb) = draw_pair_slow(rng, bits);
             steps[k] = c * xa;
             steps[k + 1] = c * xb;
             k += 2;
@@ -376,7 +370,8 @@ pub(crate) fn levy_fill_inline(rng: &mut Rng, sigma: f64, steps: &mut [f64]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::optim::common::{mantegna_sigma, normal, LEVY_CHI};
+    use crate::optim::common::test_support::{quantile, sort_magnitudes, textbook_steps};
+    use crate::optim::common::{mantegna_sigma, LEVY_CHI};
 
     #[test]
     fn the_density_integrates_to_one_and_matches_its_tail() {
@@ -447,11 +442,6 @@ mod tests {
         }
     }
 
-    /// The quantile `q` of the sorted sample `v`.
-    fn quantile(v: &[f64], q: f64) -> f64 {
-        v[((v.len() - 1) as f64 * q).round() as usize]
-    }
-
     #[test]
     fn steps_have_mantegnas_distribution() {
         // Against the textbook generator: two 52-bit normals and `powf`.
@@ -460,21 +450,12 @@ mod tests {
         let mut rng = crate::optim::rng_from_seed(91);
         let mut fast = vec![0.0; n];
         levy_fill(&mut rng, sigma, &mut fast);
-        let mut slow: Vec<f64> = (0..n)
-            .map(|_| {
-                let (ra, rb) = (normal(&mut rng), normal(&mut rng));
-                0.01 * ra * sigma / rb.abs().powf(1.0 / LEVY_CHI)
-            })
-            .collect();
+        let mut slow = textbook_steps(&mut rng, sigma, n);
         assert!(fast.iter().all(|s| s.is_finite()));
         let negative = fast.iter().filter(|s| **s < 0.0).count() as f64 / n as f64;
         assert!((negative - 0.5).abs() < 0.004, "{negative}");
-        for v in [&mut fast, &mut slow] {
-            for s in v.iter_mut() {
-                *s = s.abs();
-            }
-            v.sort_unstable_by(f64::total_cmp);
-        }
+        sort_magnitudes(&mut fast);
+        sort_magnitudes(&mut slow);
         for q in [0.05, 0.25, 0.5, 0.75, 0.9, 0.99] {
             let (f, s) = (quantile(&fast, q), quantile(&slow, q));
             assert!((f / s - 1.0).abs() < 0.015, "q {q}: {f} vs {s}");

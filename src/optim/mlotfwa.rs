@@ -67,6 +67,7 @@ use super::common::{
     normal, reflect, unif, uniform_point, Evaluator, LEVY_CHI,
 };
 use super::{Bounds, Objective, Optimizer, Rng, SolveReport};
+use std::cmp::Ordering::{Greater, Less};
 
 /// Parameters of [`Mlotfwa`] (defaults: the paper's values).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -413,43 +414,28 @@ fn total_cmp(a: (f64, usize), b: (f64, usize)) -> std::cmp::Ordering {
     a.0.total_cmp(&b.0).then(a.1.cmp(&b.1))
 }
 
-/// Insert `key` into `kept`, the at most `n` smallest keys seen so far in
-/// ascending [`total_cmp`] order, if it belongs there (`kept` has capacity
-/// for `n + 1`, so this never allocates).
+/// Insert `key` into `kept`, the at most `n` keys seen so far that come
+/// first when keys are ordered by [`total_cmp`] with `first` before the
+/// rest (`Less`: the n smallest, ascending; `Greater`: the n largest,
+/// descending), if it belongs there (`kept` has capacity for `n + 1`, so
+/// this never allocates).
 #[inline]
-fn keep_smallest(kept: &mut Vec<(f64, usize)>, n: usize, key: (f64, usize)) {
-    use std::cmp::Ordering::Less;
+fn keep_first(
+    kept: &mut Vec<(f64, usize)>,
+    n: usize,
+    key: (f64, usize),
+    first: std::cmp::Ordering,
+) {
     if kept.len() == n {
         match kept.last() {
-            Some(&last) if total_cmp(key, last) == Less => {
+            Some(&last) if total_cmp(key, last) == first => {
                 kept.pop();
             }
             _ => return,
         }
     }
     let mut at = kept.len();
-    while at > 0 && total_cmp(key, kept[at - 1]) == Less {
-        at -= 1;
-    }
-    kept.insert(at, key);
-}
-
-/// Insert `key` into `kept`, the at most `n` largest keys seen so far in
-/// descending [`total_cmp`] order, if it belongs there (the mirror of
-/// [`keep_smallest`]; capacity `n + 1`, so this never allocates).
-#[inline]
-fn keep_largest(kept: &mut Vec<(f64, usize)>, n: usize, key: (f64, usize)) {
-    use std::cmp::Ordering::Greater;
-    if kept.len() == n {
-        match kept.last() {
-            Some(&last) if total_cmp(key, last) == Greater => {
-                kept.pop();
-            }
-            _ => return,
-        }
-    }
-    let mut at = kept.len();
-    while at > 0 && total_cmp(key, kept[at - 1]) == Greater {
+    while at > 0 && total_cmp(key, kept[at - 1]) == first {
         at -= 1;
     }
     kept.insert(at, key);
@@ -748,10 +734,10 @@ impl Mlotfwa {
         // so this is the first n of a full sort.
         self.order.clear();
         for (i, &c) in self.fw_cost.iter().enumerate() {
-            keep_smallest(&mut self.order, n, (c, i));
+            keep_first(&mut self.order, n, (c, i), Less);
         }
         for (q, &c) in self.pool_cost[..self.pool_len].iter().enumerate() {
-            keep_smallest(&mut self.order, n, (c, n + q));
+            keep_first(&mut self.order, n, (c, n + q), Less);
         }
         for j in 0..n {
             let (c, s) = self.order[j];
@@ -814,8 +800,8 @@ impl Mlotfwa {
         self.worst.clear();
         for q in start..self.pool_len {
             let key = (self.pool_cost[q], q);
-            keep_smallest(&mut self.rank, k, key);
-            keep_largest(&mut self.worst, k, key);
+            keep_first(&mut self.rank, k, key, Less);
+            keep_first(&mut self.worst, k, key, Greater);
         }
         let slot = self.pool_len;
         let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
@@ -1123,8 +1109,8 @@ mod tests {
             for k in 1..=len / 2 {
                 let (mut lo, mut hi) = (Vec::with_capacity(k + 1), Vec::with_capacity(k + 1));
                 for &key in &keys {
-                    keep_smallest(&mut lo, k, key);
-                    keep_largest(&mut hi, k, key);
+                    keep_first(&mut lo, k, key, std::cmp::Ordering::Less);
+                    keep_first(&mut hi, k, key, std::cmp::Ordering::Greater);
                 }
                 let bits = |v: &[(f64, usize)]| {
                     v.iter().map(|&(c, q)| (c.to_bits(), q)).collect::<Vec<_>>()
