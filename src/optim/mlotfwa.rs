@@ -67,7 +67,7 @@ use super::common::{
     normal, reflect, unif, uniform_point, Evaluator, LEVY_CHI,
 };
 use super::{Bounds, Objective, Optimizer, Rng, SolveReport};
-use std::cmp::Ordering::{Greater, Less};
+use std::cmp::Ordering::Less;
 
 /// Parameters of [`Mlotfwa`] (defaults: the paper's values).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -414,31 +414,55 @@ fn total_cmp(a: (f64, usize), b: (f64, usize)) -> std::cmp::Ordering {
     a.0.total_cmp(&b.0).then(a.1.cmp(&b.1))
 }
 
-/// Insert `key` into `kept`, the at most `n` keys seen so far that come
-/// first when keys are ordered by [`total_cmp`] with `first` before the
-/// rest (`Less`: the n smallest, ascending; `Greater`: the n largest,
-/// descending), if it belongs there (`kept` has capacity for `n + 1`, so
-/// this never allocates).
+/// The integer whose order is [`f64::total_cmp`]'s order of `x`.
 #[inline]
-fn keep_first(
-    kept: &mut Vec<(f64, usize)>,
-    n: usize,
-    key: (f64, usize),
-    first: std::cmp::Ordering,
-) {
+fn order_key(x: f64) -> i64 {
+    let b = x.to_bits() as i64;
+    b ^ (((b >> 63) as u64) >> 1) as i64
+}
+
+/// Insert `key` into `kept`, the at most `n` smallest keys seen so far in
+/// ascending [`total_cmp`] order, if it belongs there (`kept` has capacity
+/// for `n + 1`, so this never allocates).
+#[inline]
+fn keep_smallest(kept: &mut Vec<(f64, usize)>, n: usize, key: (f64, usize)) {
     if kept.len() == n {
         match kept.last() {
-            Some(&last) if total_cmp(key, last) == first => {
+            Some(&last) if total_cmp(key, last) == Less => {
                 kept.pop();
             }
             _ => return,
         }
     }
     let mut at = kept.len();
-    while at > 0 && total_cmp(key, kept[at - 1]) == first {
+    while at > 0 && total_cmp(key, kept[at - 1]) == Less {
         at -= 1;
     }
     kept.insert(at, key);
+}
+
+/// The positions of the `k` smallest and the `k` largest of `keys` (each an
+/// [`order_key`]; ties broken by position) in `ends`: `ends[t]` is the
+/// position of the t-th smallest, `ends[k + t]` that of the t-th largest
+/// (`2k ≤ keys.len()`). Each key's rank is counted without a branch: the
+/// keys are few (a firework's sparks), and a comparison that decides an
+/// insertion costs a mispredicted branch about every other time.
+#[inline(always)]
+fn rank_ends(keys: &[i64], k: usize, ends: &mut [usize]) {
+    let count = keys.len();
+    debug_assert!(2 * k <= count && ends.len() >= 2 * k);
+    for (a, &ka) in keys.iter().enumerate() {
+        // Keys before position a rank below it when not greater, keys after
+        // it when smaller.
+        let before = keys[..a].iter().filter(|&&kb| kb <= ka).count();
+        let after = keys[a + 1..].iter().filter(|&&kb| kb < ka).count();
+        let r = before + after;
+        if r < k {
+            ends[r] = a;
+        } else if r >= count - k {
+            ends[k + (count - 1 - r)] = a;
+        }
+    }
 }
 
 /// MLoTFWA with its workspace (see the module docs).
@@ -460,8 +484,8 @@ pub struct Mlotfwa {
     pool_parent: Vec<usize>,
     pool_len: usize,
     order: Vec<(f64, usize)>,
-    rank: Vec<(f64, usize)>,
-    worst: Vec<(f64, usize)>,
+    keys: Vec<i64>,
+    guide: Vec<usize>,
     counts: Vec<usize>,
     amps: Vec<f64>,
     predicted: Vec<f64>,
@@ -515,8 +539,8 @@ impl Mlotfwa {
             pool_parent: vec![0; cap],
             pool_len: 0,
             order: Vec::with_capacity(n + cap),
-            rank: Vec::with_capacity(params.max_sparks_per_firework() + 1),
-            worst: Vec::with_capacity(params.max_sparks_per_firework() + 1),
+            keys: vec![0; params.max_sparks_per_firework()],
+            guide: vec![0; params.max_sparks_per_firework()],
             counts: vec![0; n],
             amps: vec![0.0; n],
             predicted: vec![0.0; n],
@@ -734,10 +758,10 @@ impl Mlotfwa {
         // so this is the first n of a full sort.
         self.order.clear();
         for (i, &c) in self.fw_cost.iter().enumerate() {
-            keep_first(&mut self.order, n, (c, i), Less);
+            keep_smallest(&mut self.order, n, (c, i));
         }
         for (q, &c) in self.pool_cost[..self.pool_len].iter().enumerate() {
-            keep_first(&mut self.order, n, (c, n + q), Less);
+            keep_smallest(&mut self.order, n, (c, n + q));
         }
         for j in 0..n {
             let (c, s) = self.order[j];
@@ -781,6 +805,7 @@ impl Mlotfwa {
     /// the worst σλ)`, σ = [`GUIDE_FRACTION`], reflected into the box.
     /// `Some(true)` when one was evaluated, `Some(false)` when the firework
     /// has too few sparks (fewer than 2), `None` when the budget ran out.
+    #[inline(always)]
     fn guided_spark(&mut self, obj: &mut dyn Objective, i: usize, start: usize) -> Option<bool> {
         let d = self.bounds.dim();
         let count = self.pool_len - start;
@@ -791,18 +816,14 @@ impl Mlotfwa {
             return None;
         }
         let k = ((GUIDE_FRACTION * count as f64).round() as usize).clamp(1, count / 2);
-        // Only the k best and the k worst are used, the best in ascending
-        // and the worst in descending order: one pass keeps each set sorted
-        // (a spark costs a comparison or two unless it enters one). The keys
-        // (cost, index) are distinct, so these are exactly the first and the
-        // last k entries of a full sort.
-        self.rank.clear();
-        self.worst.clear();
-        for q in start..self.pool_len {
-            let key = (self.pool_cost[q], q);
-            keep_first(&mut self.rank, k, key, Less);
-            keep_first(&mut self.worst, k, key, Greater);
+        // Only the k best (ascending) and the k worst (descending) are
+        // used; the keys (cost by `total_cmp`, then index) are distinct, so
+        // these are exactly the first and the last k of a full sort.
+        let keys = &mut self.keys[..count];
+        for (t, &c) in keys.iter_mut().zip(&self.pool_cost[start..self.pool_len]) {
+            *t = order_key(c);
         }
+        rank_ends(keys, k, &mut self.guide);
         let slot = self.pool_len;
         let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
         let (head, tail) = self.pool.split_at_mut(slot * d);
@@ -810,8 +831,8 @@ impl Mlotfwa {
         x.copy_from_slice(&self.fw[i * d..(i + 1) * d]);
         let inv = 1.0 / k as f64;
         for t in 0..k {
-            let good = self.rank[t].1;
-            let bad = self.worst[t].1;
+            let good = start + self.guide[t];
+            let bad = start + self.guide[k + t];
             for j in 0..d {
                 x[j] += (head[good * d + j] - head[bad * d + j]) * inv;
             }
@@ -1090,34 +1111,45 @@ mod tests {
     }
 
     #[test]
-    fn kept_keys_are_the_ends_of_a_full_sort() {
-        // Costs with ties, infinities and NaN; the index breaks ties.
+    fn kept_and_ranked_keys_are_the_ends_of_a_full_sort() {
+        // Costs with ties, signed zeros, infinities and NaN of both signs;
+        // the index breaks ties.
         let mut rng = rng_from_seed(3);
-        for len in [2, 5, 12, 50] {
-            let keys: Vec<(f64, usize)> = (0..len)
-                .map(|q| {
-                    let c = match index(&mut rng, 8) {
-                        0 => f64::INFINITY,
-                        1 => f64::NAN,
-                        r => (r % 3) as f64,
-                    };
-                    (c, q)
-                })
-                .collect();
-            let mut sorted = keys.clone();
-            sorted.sort_unstable_by(|a, b| total_cmp(*a, *b));
-            for k in 1..=len / 2 {
-                let (mut lo, mut hi) = (Vec::with_capacity(k + 1), Vec::with_capacity(k + 1));
-                for &key in &keys {
-                    keep_first(&mut lo, k, key, std::cmp::Ordering::Less);
-                    keep_first(&mut hi, k, key, std::cmp::Ordering::Greater);
-                }
+        for len in [2, 3, 5, 12, 50] {
+            for _ in 0..20 {
+                let keys: Vec<(f64, usize)> = (0..len)
+                    .map(|q| {
+                        let c = match index(&mut rng, 10) {
+                            0 => f64::INFINITY,
+                            1 => f64::NEG_INFINITY,
+                            2 => f64::NAN,
+                            3 => -f64::NAN,
+                            4 => -0.0,
+                            r => (r % 3) as f64,
+                        };
+                        (c, q)
+                    })
+                    .collect();
+                let mut sorted = keys.clone();
+                sorted.sort_unstable_by(|a, b| total_cmp(*a, *b));
+                let ints: Vec<i64> = keys.iter().map(|&(c, _)| order_key(c)).collect();
                 let bits = |v: &[(f64, usize)]| {
                     v.iter().map(|&(c, q)| (c.to_bits(), q)).collect::<Vec<_>>()
                 };
-                assert_eq!(bits(&lo), bits(&sorted[..k]), "len {len}, k {k}");
-                let top: Vec<_> = sorted[len - k..].iter().rev().copied().collect();
-                assert_eq!(bits(&hi), bits(&top), "len {len}, k {k}");
+                for k in 1..=len / 2 {
+                    let mut lo = Vec::with_capacity(k + 1);
+                    for &key in &keys {
+                        keep_smallest(&mut lo, k, key);
+                    }
+                    assert_eq!(bits(&lo), bits(&sorted[..k]), "len {len}, k {k}");
+                    let mut ends = vec![usize::MAX; 2 * k];
+                    rank_ends(&ints, k, &mut ends);
+                    let first: Vec<usize> = sorted[..k].iter().map(|&(_, q)| q).collect();
+                    let last: Vec<usize> =
+                        sorted[len - k..].iter().rev().map(|&(_, q)| q).collect();
+                    assert_eq!(ends[..k], first[..], "len {len}, k {k}");
+                    assert_eq!(ends[k..], last[..], "len {len}, k {k}");
+                }
             }
         }
     }
