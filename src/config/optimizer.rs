@@ -20,8 +20,8 @@
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698 — Section 4.1 parameters.
 
 use crate::optim::{
-    Algorithm, AmplitudeSchedule, FwaParams, GaussianMutation, GwoParams, LevySampler, Limits,
-    LotfwaParams, MlotfwaParams, PsoParams,
+    Algorithm, AmplitudeSchedule, Explosion, FwaParams, GaussianMutation, GwoParams, LevySampler,
+    Limits, LotfwaParams, MlotfwaParams, PsoParams, Selection,
 };
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
@@ -86,6 +86,12 @@ pub struct OptimizerConfig {
     /// MLoTFWA: how the Lévy steps are drawn, `pair` or `ziggurat` (the
     /// same distribution).
     pub levy_sampler: LevySampler,
+    /// MLoTFWA explosion: `levy` (the paper's) or `uniform` (every
+    /// coordinate in a uniform box; not the paper's).
+    pub explosion: Explosion,
+    /// MLoTFWA selection: `elitist` (the paper's) or `independent`
+    /// (LoTFWA's, one lineage per firework; not the paper's).
+    pub selection: Selection,
     /// FWA spark-count lower bound a (0.04).
     pub fwa_spark_min_fraction: f64,
     /// FWA spark-count upper bound b (1.0).
@@ -143,6 +149,8 @@ impl Default for OptimizerConfig {
             core_reduction: m.core_reduction,
             guided_sparks: m.guided_sparks,
             levy_sampler: m.levy_sampler,
+            explosion: m.explosion,
+            selection: m.selection,
             fwa_spark_min_fraction: f.spark_min_fraction,
             fwa_spark_max_fraction: f.spark_max_fraction,
             fwa_gaussian_sparks: f.gaussian_sparks,
@@ -235,6 +243,8 @@ impl OptimizerConfig {
             core_reduction: self.core_reduction,
             guided_sparks: self.guided_sparks,
             levy_sampler: self.levy_sampler,
+            explosion: self.explosion,
+            selection: self.selection,
         }
     }
 

@@ -40,6 +40,13 @@
 //! the algorithm is the paper's alone (with the paper's open points — the
 //! core amplitude, z as count or percentage — settled as above).
 //!
+//! Two options, off by default and not the paper's either, replace the two
+//! operators that lose to LoTFWA at long budgets: [`Explosion::Uniform`]
+//! (every coordinate of a spark in a uniform box instead of Lévy steps on
+//! z of them) and [`Selection::Independent`] (LoTFWA's one lineage per
+//! firework instead of the n best of everything); `docs/optimizers.md`,
+//! "Why the 50,000-evaluation losses", measures them.
+//!
 //! Evaluations per generation: `Σ ŝ_i` (between `n·round(a·m)` and
 //! `n·round(b·m)`; 50–70 with the defaults) `+ n` guided sparks `+ z_j`
 //! (140 % → 70 % of `Σ ŝ_i`; 140 → 70 as a count) `+` at most `n − 1` for
@@ -120,6 +127,39 @@ pub struct MlotfwaParams {
     pub core_reduction: f64,
     /// How the Lévy steps are drawn (see [`LevySampler`]; `Ziggurat`).
     pub levy_sampler: LevySampler,
+    /// How an explosion spark moves its firework (see [`Explosion`]; the
+    /// paper's `Levy`).
+    pub explosion: Explosion,
+    /// Which candidates become the next fireworks (see [`Selection`]; the
+    /// paper's `Elitist`).
+    pub selection: Selection,
+}
+
+/// How an explosion spark moves its firework (Eqs. 22–23).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Explosion {
+    /// The paper's: `z = max(1, round(d·U(0, 1)))` random coordinates, each
+    /// moved by `A_i · w_k · Lévy` (Eqs. 22–23).
+    Levy,
+    /// Not the paper's: every coordinate moved by
+    /// `A_i · w_k · 0.01 · σ · U(−1, 1)`, a uniform box around the firework
+    /// as in FWA's and LoTFWA's explosion, with Eq. 23's scale `0.01 · σ` so
+    /// that the amplitudes mean the same (`docs/optimizers.md`, "Why the
+    /// 50,000-evaluation losses").
+    Uniform,
+}
+
+/// Which candidates become the next generation's fireworks (step 3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Selection {
+    /// The paper's: the n best of the fireworks and all sparks.
+    Elitist,
+    /// Not the paper's: LoTFWA's independent selection — firework i is
+    /// replaced by the best of itself and the sparks descending from it
+    /// (explosion, guided and Gaussian), so the n lineages stay apart.
+    Independent,
 }
 
 /// How the explosion's Lévy steps (Eq. 23) are drawn: two ways to the same
@@ -219,6 +259,8 @@ impl Default for MlotfwaParams {
             core_amplification: CORE_AMPLIFICATION,
             core_reduction: SUCCESS_REDUCTION,
             levy_sampler: LevySampler::Ziggurat,
+            explosion: Explosion::Levy,
+            selection: Selection::Elitist,
         }
     }
 }
@@ -643,9 +685,26 @@ impl Mlotfwa {
                 let slot = self.pool_len;
                 let x = &mut self.pool[slot * d..(slot + 1) * d];
                 x.copy_from_slice(src);
+                let amp = self.amps[i];
+                if self.params.explosion == Explosion::Uniform {
+                    let (lo, hi) = (&self.bounds.lower()[..d], &self.bounds.upper()[..d]);
+                    let c = 0.01 * self.sigma * amp;
+                    for (k, v) in x.iter_mut().enumerate() {
+                        let u = 2.0 * unif(rng) - 1.0;
+                        *v = reflect(*v + c * self.width[k] * u, lo[k], hi[k]);
+                    }
+                    match self.ev.eval(obj, x) {
+                        Some(c) => {
+                            self.pool_cost[slot] = c;
+                            self.pool_parent[slot] = i;
+                            self.pool_len += 1;
+                        }
+                        None => break 'explode,
+                    }
+                    continue;
+                }
                 let z = ((d as f64) * unif(rng)).round().max(1.0) as usize;
                 let dims = choose_dims(rng, &mut self.perm, z);
-                let amp = self.amps[i];
                 let z = dims.len();
                 match self.params.levy_sampler {
                     LevySampler::Pair => levy_fill_inline(
@@ -752,17 +811,11 @@ impl Mlotfwa {
             }
         }
 
-        // 3. Elitist selection of the n best of fireworks + sparks, in one
-        // pass keeping the n smallest keys (cost, index) sorted: a candidate
-        // costs one comparison unless it enters them. The keys are distinct,
-        // so this is the first n of a full sort.
-        self.order.clear();
-        for (i, &c) in self.fw_cost.iter().enumerate() {
-            keep_smallest(&mut self.order, n, (c, i));
-        }
-        for (q, &c) in self.pool_cost[..self.pool_len].iter().enumerate() {
-            keep_smallest(&mut self.order, n, (c, n + q));
-        }
+        // 3. Selection. Elitist (the paper's): the n best of fireworks +
+        // sparks, in one pass keeping the n smallest keys (cost, index)
+        // sorted: a candidate costs one comparison unless it enters them. The
+        // keys are distinct, so this is the first n of a full sort.
+        self.select();
         for j in 0..n {
             let (c, s) = self.order[j];
             let dst = &mut self.new_fw[j * d..(j + 1) * d];
@@ -786,6 +839,36 @@ impl Mlotfwa {
         let remaining = self.ev.remaining_generations(per_gen).min(1e12);
         self.eliminate_losers(obj, rng, remaining);
         self.sort_fireworks();
+    }
+
+    /// Step 3: the keys (cost, index) of the next fireworks in `order`,
+    /// indices below n naming fireworks and n + q pool entry q.
+    #[inline(always)]
+    fn select(&mut self) {
+        let n = self.params.fireworks;
+        self.order.clear();
+        match self.params.selection {
+            Selection::Elitist => {
+                for (i, &c) in self.fw_cost.iter().enumerate() {
+                    keep_smallest(&mut self.order, n, (c, i));
+                }
+                for (q, &c) in self.pool_cost[..self.pool_len].iter().enumerate() {
+                    keep_smallest(&mut self.order, n, (c, n + q));
+                }
+            }
+            Selection::Independent => {
+                // Firework i: the smallest key among itself and its sparks.
+                for (i, &c) in self.fw_cost.iter().enumerate() {
+                    self.order.push((c, i));
+                }
+                for (q, &c) in self.pool_cost[..self.pool_len].iter().enumerate() {
+                    let i = self.pool_parent[q];
+                    if total_cmp((c, n + q), self.order[i]) == Less {
+                        self.order[i] = (c, n + q);
+                    }
+                }
+            }
+        }
     }
 
     /// The next core amplitude of the dynamic and success schedules.
@@ -1204,6 +1287,120 @@ mod tests {
                     );
                 }
             }
+        }
+    }
+
+    #[test]
+    fn explosion_and_selection_variants_stay_in_the_box_are_deterministic_and_converge() {
+        let b = Bounds::new(
+            vec![-3.0, -5.0, 0.5, -1.0, -2.0],
+            vec![4.0, 2.0, 6.0, 3.0, 2.0],
+        )
+        .unwrap();
+        for explosion in [Explosion::Levy, Explosion::Uniform] {
+            for selection in [Selection::Elitist, Selection::Independent] {
+                let p = MlotfwaParams {
+                    explosion,
+                    selection,
+                    ..MlotfwaParams::default()
+                };
+                let mut o = Mlotfwa::new(b.clone(), p).unwrap();
+                let inside = std::cell::Cell::new(true);
+                let mut f = |x: &[f64]| {
+                    inside.set(inside.get() && b.contains(x));
+                    x.iter()
+                        .enumerate()
+                        .map(|(k, v)| (v - if k == 2 { 0.8 } else { 0.3 }).powi(2))
+                        .sum::<f64>()
+                };
+                let lim = Limits::evaluations(10_000);
+                let r1 = o.solve(&mut f, &lim, &mut rng_from_seed(5), None).unwrap();
+                assert!(inside.get(), "{explosion:?} {selection:?}");
+                let r2 = o.solve(&mut f, &lim, &mut rng_from_seed(5), None).unwrap();
+                assert_eq!(r1.best_cost.to_bits(), r2.best_cost.to_bits());
+                assert!(
+                    r1.best_cost < 1e-4,
+                    "{explosion:?} {selection:?}: {}",
+                    r1.best_cost
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_uniform_explosion_moves_every_coordinate_within_the_amplitude() {
+        let b = Bounds::cube(6, -100.0, 100.0).unwrap();
+        let p = MlotfwaParams {
+            fireworks: 1,
+            sparks: 20,
+            guided_sparks: false,
+            gaussian_init: 0.0,
+            gaussian_final: 0.0,
+            explosion: Explosion::Uniform,
+            ..MlotfwaParams::default()
+        };
+        let mut o = Mlotfwa::new(b, p).unwrap();
+        o.ev.begin(&Limits::evaluations(1000));
+        o.fw.copy_from_slice(&[1.0, -2.0, 3.0, 0.0, 5.0, -6.0]);
+        o.fw_cost[0] = sphere(&o.fw);
+        let before = o.fw.clone();
+        // The core amplitude starts at 1: steps within 1 · 200 · 0.01 · σ.
+        let reach = 200.0 * 0.01 * o.sigma;
+        let mut f = sphere;
+        o.generation_body(&mut f, &mut rng_from_seed(4));
+        assert_eq!(o.pool_len, 20);
+        for q in 0..20 {
+            for (k, &x0) in before.iter().enumerate() {
+                let step = (o.pool[q * 6 + k] - x0).abs();
+                assert!(
+                    step > 0.0 && step <= reach,
+                    "spark {q}, coordinate {k}: {step}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn independent_selection_keeps_each_lineage_best() {
+        // Two fireworks (costs 5 and 1) and four sparks: firework 0's
+        // children cost 3 and 0.5, firework 1's 2 and 0.7. Elitist: the two
+        // best overall (both firework 0's). Independent: the best of each.
+        let b = Bounds::cube(2, -10.0, 10.0).unwrap();
+        for (selection, want) in [
+            (Selection::Elitist, [(0.5, 3), (0.7, 5)]),
+            (Selection::Independent, [(0.5, 3), (0.7, 5)]),
+        ] {
+            let p = MlotfwaParams {
+                fireworks: 2,
+                selection,
+                ..MlotfwaParams::default()
+            };
+            let mut o = Mlotfwa::new(b.clone(), p).unwrap();
+            o.fw_cost.copy_from_slice(&[5.0, 1.0]);
+            o.pool_cost[..4].copy_from_slice(&[3.0, 0.5, 2.0, 0.7]);
+            o.pool_parent[..4].copy_from_slice(&[0, 0, 1, 1]);
+            o.pool_len = 4;
+            o.select();
+            assert_eq!(o.order[..], want[..], "{selection:?}");
+        }
+        // Firework 1's children both worse than it: independent selection
+        // keeps firework 1, elitist takes firework 0's two children.
+        for (selection, want) in [
+            (Selection::Elitist, [(0.2, 3), (0.5, 2)]),
+            (Selection::Independent, [(0.2, 3), (1.0, 1)]),
+        ] {
+            let p = MlotfwaParams {
+                fireworks: 2,
+                selection,
+                ..MlotfwaParams::default()
+            };
+            let mut o = Mlotfwa::new(b.clone(), p).unwrap();
+            o.fw_cost.copy_from_slice(&[5.0, 1.0]);
+            o.pool_cost[..4].copy_from_slice(&[0.5, 0.2, 2.0, 3.0]);
+            o.pool_parent[..4].copy_from_slice(&[0, 0, 1, 1]);
+            o.pool_len = 4;
+            o.select();
+            assert_eq!(o.order[..], want[..], "{selection:?}");
         }
     }
 
