@@ -811,10 +811,7 @@ impl Mlotfwa {
             }
         }
 
-        // 3. Selection. Elitist (the paper's): the n best of fireworks +
-        // sparks, in one pass keeping the n smallest keys (cost, index)
-        // sorted: a candidate costs one comparison unless it enters them. The
-        // keys are distinct, so this is the first n of a full sort.
+        // 3. Selection.
         self.select();
         for j in 0..n {
             let (c, s) = self.order[j];
@@ -849,6 +846,10 @@ impl Mlotfwa {
         self.order.clear();
         match self.params.selection {
             Selection::Elitist => {
+                // One pass keeping the n smallest keys (cost, index) sorted:
+                // a candidate costs one comparison unless it enters them.
+                // The keys are distinct, so this is the first n of a full
+                // sort.
                 for (i, &c) in self.fw_cost.iter().enumerate() {
                     keep_smallest(&mut self.order, n, (c, i));
                 }
