@@ -92,6 +92,9 @@ pub struct OptimizerConfig {
     /// MLoTFWA selection: `elitist` (the paper's) or `independent`
     /// (LoTFWA's, one lineage per firework; not the paper's).
     pub selection: Selection,
+    /// MLoTFWA: the share of the budget spent first with the uniform
+    /// explosion and independent selection (0.2; 0 is the paper's algorithm).
+    pub exploration_phase: f64,
     /// FWA spark-count lower bound a (0.04).
     pub fwa_spark_min_fraction: f64,
     /// FWA spark-count upper bound b (1.0).
@@ -151,6 +154,7 @@ impl Default for OptimizerConfig {
             levy_sampler: m.levy_sampler,
             explosion: m.explosion,
             selection: m.selection,
+            exploration_phase: m.exploration_phase,
             fwa_spark_min_fraction: f.spark_min_fraction,
             fwa_spark_max_fraction: f.spark_max_fraction,
             fwa_gaussian_sparks: f.gaussian_sparks,
@@ -245,6 +249,7 @@ impl OptimizerConfig {
             levy_sampler: self.levy_sampler,
             explosion: self.explosion,
             selection: self.selection,
+            exploration_phase: self.exploration_phase,
         }
     }
 

@@ -25,7 +25,8 @@
 //!    random firework or explosion spark is mutated — by default one random
 //!    coordinate multiplied by `N(1, 1)` and reflected into the box
 //!    ([`GaussianMutation`] lists EFWA's alternatives).
-//! 3. **Selection**: the n best of fireworks + sparks (elitist).
+//! 3. **Selection**: the n best of fireworks + sparks (elitist; during the
+//!    exploration phase, below, each firework's best descendant).
 //! 4. **Loser elimination** (Eqs. 27–29): with `δ_j` the improvement of
 //!    firework j over the firework it descends from, its predicted final cost
 //!    `Ĵ_j = J_j − R·δ_j` (R = generations left), `best = min J`, and
@@ -34,19 +35,25 @@
 //!    multiply every coordinate by `N(1, 1)` when `Ĵ_j < best + 3Δ/4`;
 //!    otherwise re-initialise uniformly. The best firework is always kept.
 //!
-//! The guided spark is not in the paper: it is the one addition, chosen
-//! because it is what lifts MLoTFWA at every budget measured
-//! (`docs/optimizers.md`, "Variants measured"); with `guided_sparks = false`
-//! the algorithm is the paper's alone (with the paper's open points — the
-//! core amplitude, z as count or percentage — settled as above).
+//! Two additions are not in the paper, each on by default because it is
+//! what lifts MLoTFWA where measured (`docs/optimizers.md`):
+//! * the **guided spark** above (`guided_sparks`), at every budget;
+//! * an **exploration phase** (`exploration_phase`, [`EXPLORATION_PHASE`] =
+//!   0.2 of the budget): during it the explosion is [`Explosion::Uniform`]
+//!   (every coordinate of a spark in a uniform box instead of Lévy steps on
+//!   z of them) and the selection [`Selection::Independent`] (LoTFWA's one
+//!   lineage per firework instead of the n best of everything); after it,
+//!   the paper's. The paper's elitist selection makes a run one lineage and
+//!   its Lévy steps move one or two coordinates at a time, which loses
+//!   shifted Griewank (and Rosenbrock) to LoTFWA at long budgets; started
+//!   from five independent lineages, the paper's operators win Griewank.
 //!
-//! Two options, off by default and not the paper's either, replace the two
-//! operators that lose to LoTFWA at long budgets: [`Explosion::Uniform`]
-//! (every coordinate of a spark in a uniform box instead of Lévy steps on
-//! z of them) and [`Selection::Independent`] (LoTFWA's one lineage per
-//! firework instead of the n best of everything); `docs/optimizers.md`,
-//! "Why the 50,000-evaluation losses", measures them.
-//!
+//! With `guided_sparks = false` and `exploration_phase = 0` the algorithm
+//! is the paper's alone (with the paper's open points — the core
+//! amplitude, z as count or percentage — settled as above). `explosion`
+//! and `selection` choose the operators used after the phase (the paper's
+//! by default).
+
 //! Evaluations per generation: `Σ ŝ_i` (between `n·round(a·m)` and
 //! `n·round(b·m)`; 50–70 with the defaults) `+ n` guided sparks `+ z_j`
 //! (140 % → 70 % of `Σ ŝ_i`; 140 → 70 as a count) `+` at most `n − 1` for
@@ -133,7 +140,17 @@ pub struct MlotfwaParams {
     /// Which candidates become the next fireworks (see [`Selection`]; the
     /// paper's `Elitist`).
     pub selection: Selection,
+    /// The share of the budget spent first with [`Explosion::Uniform`] and
+    /// [`Selection::Independent`] before `explosion` and `selection` take
+    /// over ([`EXPLORATION_PHASE`]; 0 is the paper's algorithm throughout).
+    pub exploration_phase: f64,
 }
+
+/// The default exploration phase (0.2 of the budget): long enough for the
+/// independent lineages to settle in different basins, short enough that
+/// the paper's operators converge within 5,000 evaluations
+/// (`docs/optimizers.md`, "The exploration phase").
+pub const EXPLORATION_PHASE: f64 = 0.2;
 
 /// How an explosion spark moves its firework (Eqs. 22–23).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -261,6 +278,7 @@ impl Default for MlotfwaParams {
             levy_sampler: LevySampler::Ziggurat,
             explosion: Explosion::Levy,
             selection: Selection::Elitist,
+            exploration_phase: EXPLORATION_PHASE,
         }
     }
 }
@@ -317,6 +335,9 @@ impl MlotfwaParams {
         }
         if !(self.learning_rate > 0.0 && self.learning_rate < 1.0) {
             return e("learning_rate", "must lie in (0, 1)");
+        }
+        if !(0.0..=1.0).contains(&self.exploration_phase) {
+            return e("exploration_phase", "must lie in [0, 1]");
         }
         Ok(())
     }
@@ -642,6 +663,12 @@ impl Mlotfwa {
         let n = self.params.fireworks;
         let p = self.ev.progress();
         let evals_before = self.ev.evals;
+        // The exploration phase: LoTFWA's explosion and selection first.
+        let (explosion, selection) = if p < self.params.exploration_phase {
+            (Explosion::Uniform, Selection::Independent)
+        } else {
+            (self.params.explosion, self.params.selection)
+        };
 
         spark_counts(
             &self.fw_cost,
@@ -686,7 +713,7 @@ impl Mlotfwa {
                 let x = &mut self.pool[slot * d..(slot + 1) * d];
                 x.copy_from_slice(src);
                 let amp = self.amps[i];
-                if self.params.explosion == Explosion::Uniform {
+                if explosion == Explosion::Uniform {
                     let (lo, hi) = (&self.bounds.lower()[..d], &self.bounds.upper()[..d]);
                     let c = 0.01 * self.sigma * amp;
                     for (k, v) in x.iter_mut().enumerate() {
@@ -812,7 +839,7 @@ impl Mlotfwa {
         }
 
         // 3. Selection.
-        self.select();
+        self.select(selection);
         for j in 0..n {
             let (c, s) = self.order[j];
             let dst = &mut self.new_fw[j * d..(j + 1) * d];
@@ -841,10 +868,10 @@ impl Mlotfwa {
     /// Step 3: the keys (cost, index) of the next fireworks in `order`,
     /// indices below n naming fireworks and n + q pool entry q.
     #[inline(always)]
-    fn select(&mut self) {
+    fn select(&mut self, selection: Selection) {
         let n = self.params.fireworks;
         self.order.clear();
-        match self.params.selection {
+        match selection {
             Selection::Elitist => {
                 // One pass keeping the n smallest keys (cost, index) sorted:
                 // a candidate costs one comparison unless it enters them.
@@ -1329,6 +1356,45 @@ mod tests {
     }
 
     #[test]
+    fn the_exploration_phase_runs_lotfwas_operators_first() {
+        // A phase over the whole budget is the uniform explosion with
+        // independent selection throughout; no phase is the configured
+        // operators throughout; a partial phase differs from both.
+        let b = Bounds::cube(8, -5.0, 5.0).unwrap();
+        let run = |p: MlotfwaParams| {
+            let mut o = Mlotfwa::new(b.clone(), p).unwrap();
+            let mut f = |x: &[f64]| x.iter().map(|v| (v - 1.0) * (v - 1.0)).sum::<f64>();
+            let r = o.solve(
+                &mut f,
+                &Limits::evaluations(3_000),
+                &mut rng_from_seed(9),
+                None,
+            );
+            r.unwrap().best_cost.to_bits()
+        };
+        let with = |phase: f64, explosion, selection| MlotfwaParams {
+            exploration_phase: phase,
+            explosion,
+            selection,
+            ..MlotfwaParams::default()
+        };
+        let (lv, el) = (Explosion::Levy, Selection::Elitist);
+        let (un, ind) = (Explosion::Uniform, Selection::Independent);
+        assert_eq!(run(with(1.0, lv, el)), run(with(0.0, un, ind)));
+        let paper = run(with(0.0, lv, el));
+        let phased = run(with(0.2, lv, el));
+        assert_ne!(phased, paper);
+        assert_ne!(phased, run(with(1.0, lv, el)));
+        assert_eq!(
+            MlotfwaParams::default().exploration_phase,
+            EXPLORATION_PHASE
+        );
+        assert!(with(-0.1, lv, el).validate().is_err());
+        assert!(with(f64::NAN, lv, el).validate().is_err());
+        assert!(with(1.5, lv, el).validate().is_err());
+    }
+
+    #[test]
     fn a_uniform_explosion_moves_every_coordinate_within_the_amplitude() {
         let b = Bounds::cube(6, -100.0, 100.0).unwrap();
         let p = MlotfwaParams {
@@ -1381,7 +1447,7 @@ mod tests {
             o.pool_cost[..4].copy_from_slice(&[3.0, 0.5, 2.0, 0.7]);
             o.pool_parent[..4].copy_from_slice(&[0, 0, 1, 1]);
             o.pool_len = 4;
-            o.select();
+            o.select(selection);
             assert_eq!(o.order[..], want[..], "{selection:?}");
         }
         // Firework 1's children both worse than it: independent selection
@@ -1400,7 +1466,7 @@ mod tests {
             o.pool_cost[..4].copy_from_slice(&[0.5, 0.2, 2.0, 3.0]);
             o.pool_parent[..4].copy_from_slice(&[0, 0, 1, 1]);
             o.pool_len = 4;
-            o.select();
+            o.select(selection);
             assert_eq!(o.order[..], want[..], "{selection:?}");
         }
     }
