@@ -702,7 +702,7 @@ impl Mlotfwa {
             }
         }
 
-        // 1. Explosion with Lévy steps.
+        // 1. Explosion.
         self.pool_len = 0;
         let mut n_guided = 0;
         'explode: for i in 0..n {
@@ -713,44 +713,35 @@ impl Mlotfwa {
                 let x = &mut self.pool[slot * d..(slot + 1) * d];
                 x.copy_from_slice(src);
                 let amp = self.amps[i];
-                if explosion == Explosion::Uniform {
-                    let (lo, hi) = (&self.bounds.lower()[..d], &self.bounds.upper()[..d]);
-                    let c = 0.01 * self.sigma * amp;
-                    for (k, v) in x.iter_mut().enumerate() {
-                        let u = 2.0 * unif(rng) - 1.0;
-                        *v = reflect(*v + c * self.width[k] * u, lo[k], hi[k]);
-                    }
-                    match self.ev.eval(obj, x) {
-                        Some(c) => {
-                            self.pool_cost[slot] = c;
-                            self.pool_parent[slot] = i;
-                            self.pool_len += 1;
-                        }
-                        None => break 'explode,
-                    }
-                    continue;
-                }
-                let z = ((d as f64) * unif(rng)).round().max(1.0) as usize;
-                let dims = choose_dims(rng, &mut self.perm, z);
-                let z = dims.len();
-                match self.params.levy_sampler {
-                    LevySampler::Pair => levy_fill_inline(
-                        rng,
-                        self.sigma,
-                        &mut self.steps[..z],
-                        &mut self.scratch[..z],
-                    ),
-                    LevySampler::Ziggurat => {
-                        super::levy::levy_fill_inline(rng, self.sigma, &mut self.steps[..z]);
-                    }
-                }
                 // All four rows have length d, so one bounds check per
                 // coordinate covers the four accesses.
                 let (lo, hi) = (&self.bounds.lower()[..d], &self.bounds.upper()[..d]);
                 let width = &self.width[..d];
-                for (&k, &l) in self.perm[dims].iter().zip(&self.steps[..z]) {
-                    if k < d {
-                        x[k] = reflect(x[k] + amp * width[k] * l, lo[k], hi[k]);
+                if explosion == Explosion::Uniform {
+                    let c = 0.01 * self.sigma * amp;
+                    for (k, v) in x.iter_mut().enumerate() {
+                        let u = 2.0 * unif(rng) - 1.0;
+                        *v = reflect(*v + c * width[k] * u, lo[k], hi[k]);
+                    }
+                } else {
+                    let z = ((d as f64) * unif(rng)).round().max(1.0) as usize;
+                    let dims = choose_dims(rng, &mut self.perm, z);
+                    let z = dims.len();
+                    match self.params.levy_sampler {
+                        LevySampler::Pair => levy_fill_inline(
+                            rng,
+                            self.sigma,
+                            &mut self.steps[..z],
+                            &mut self.scratch[..z],
+                        ),
+                        LevySampler::Ziggurat => {
+                            super::levy::levy_fill_inline(rng, self.sigma, &mut self.steps[..z]);
+                        }
+                    }
+                    for (&k, &l) in self.perm[dims].iter().zip(&self.steps[..z]) {
+                        if k < d {
+                            x[k] = reflect(x[k] + amp * width[k] * l, lo[k], hi[k]);
+                        }
                     }
                 }
                 match self.ev.eval(obj, x) {
@@ -1265,6 +1256,25 @@ mod tests {
         }
     }
 
+    /// Two solves with seed 5 of a shifted sphere (optimum at 0.3 in every
+    /// coordinate, 0.5 + 0.3 for the third, whose box excludes 0.3) within
+    /// `evals` evaluations, and whether every evaluated point lay in `b`.
+    fn solve_twice(b: &Bounds, p: MlotfwaParams, evals: u64) -> (bool, SolveReport, SolveReport) {
+        let mut o = Mlotfwa::new(b.clone(), p).unwrap();
+        let inside = std::cell::Cell::new(true);
+        let mut f = |x: &[f64]| {
+            inside.set(inside.get() && b.contains(x));
+            x.iter()
+                .enumerate()
+                .map(|(k, v)| (v - if k == 2 { 0.8 } else { 0.3 }).powi(2))
+                .sum::<f64>()
+        };
+        let lim = Limits::evaluations(evals);
+        let r1 = o.solve(&mut f, &lim, &mut rng_from_seed(5), None).unwrap();
+        let r2 = o.solve(&mut f, &lim, &mut rng_from_seed(5), None).unwrap();
+        (inside.get(), r1, r2)
+    }
+
     #[test]
     fn every_variant_stays_in_the_box_is_deterministic_and_converges() {
         let b = Bounds::new(
@@ -1291,21 +1301,8 @@ mod tests {
                         min_amplitude_final: 1e-6,
                         ..MlotfwaParams::default()
                     };
-                    let mut o = Mlotfwa::new(b.clone(), p).unwrap();
-                    // Shifted sphere: optimum at 0.3 in every coordinate
-                    // (0.5 + 0.3 for the third, whose box excludes 0.3).
-                    let inside = std::cell::Cell::new(true);
-                    let mut f = |x: &[f64]| {
-                        inside.set(inside.get() && b.contains(x));
-                        x.iter()
-                            .enumerate()
-                            .map(|(k, v)| (v - if k == 2 { 0.8 } else { 0.3 }).powi(2))
-                            .sum::<f64>()
-                    };
-                    let lim = Limits::evaluations(20_000);
-                    let r1 = o.solve(&mut f, &lim, &mut rng_from_seed(5), None).unwrap();
-                    assert!(inside.get(), "{schedule:?} {mutation:?} {guided}");
-                    let r2 = o.solve(&mut f, &lim, &mut rng_from_seed(5), None).unwrap();
+                    let (inside, r1, r2) = solve_twice(&b, p, 20_000);
+                    assert!(inside, "{schedule:?} {mutation:?} {guided}");
                     assert_eq!(r1.best_cost.to_bits(), r2.best_cost.to_bits());
                     assert_eq!(r1.evaluations, 20_000);
                     assert!(
@@ -1332,19 +1329,8 @@ mod tests {
                     selection,
                     ..MlotfwaParams::default()
                 };
-                let mut o = Mlotfwa::new(b.clone(), p).unwrap();
-                let inside = std::cell::Cell::new(true);
-                let mut f = |x: &[f64]| {
-                    inside.set(inside.get() && b.contains(x));
-                    x.iter()
-                        .enumerate()
-                        .map(|(k, v)| (v - if k == 2 { 0.8 } else { 0.3 }).powi(2))
-                        .sum::<f64>()
-                };
-                let lim = Limits::evaluations(10_000);
-                let r1 = o.solve(&mut f, &lim, &mut rng_from_seed(5), None).unwrap();
-                assert!(inside.get(), "{explosion:?} {selection:?}");
-                let r2 = o.solve(&mut f, &lim, &mut rng_from_seed(5), None).unwrap();
+                let (inside, r1, r2) = solve_twice(&b, p, 10_000);
+                assert!(inside, "{explosion:?} {selection:?}");
                 assert_eq!(r1.best_cost.to_bits(), r2.best_cost.to_bits());
                 assert!(
                     r1.best_cost < 1e-4,
