@@ -4,8 +4,8 @@
 
 use auv_formation::config::control::WindowMode;
 use auv_formation::config::Scenario;
-use auv_formation::control::closed_loop::build_formation;
 use auv_formation::control::{Observation, VehicleState};
+use auv_formation::sim::build_formation;
 use criterion::{criterion_group, criterion_main, Criterion};
 
 /// A leader at the origin heading +x with the four obstacles of Table 4

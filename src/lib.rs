@@ -16,6 +16,8 @@
 //!   PSO, GWO) behind one allocation-free interface;
 //! * [`control`] — one vehicle's DMPC ([`control`]'s `Agent`) and the formation;
 //! * [`metrics`] — the closed-loop figures of merit of the paper (IAE, GS, VC, Tc);
+//! * [`sim`] — the closed loop's one home: a control period in its
+//!   controller and plant halves, and a whole run, for every front end;
 //! * [`ffi`] — the C ABI, [`fmi2`] and [`fmu`] — the FMI 2.0 Co-Simulation glue
 //!   and the two FMUs; [`cli`] — the `auv-formation` command;
 //! * [`campaign`] — the random-scenario safety campaign.
@@ -37,5 +39,6 @@ pub mod metrics;
 pub mod optim;
 pub mod plant;
 pub mod plot;
+pub mod sim;
 
 pub use error::{Error, Result};

@@ -111,6 +111,23 @@ pub struct MetricsAccumulator {
 }
 
 impl MetricsAccumulator {
+    /// For the vehicles, obstacles, control period, danger zones and goal
+    /// of `scenario`.
+    pub fn for_scenario(scenario: &crate::config::Scenario) -> Self {
+        MetricsAccumulator::new(
+            scenario.vehicles.len(),
+            scenario.leader_index(),
+            scenario.obstacles.len(),
+            scenario.simulation.control_period,
+            (
+                scenario.zones.obstacle_danger,
+                scenario.zones.vehicle_danger,
+            ),
+            scenario.goal.position,
+            scenario.goal.tolerance,
+        )
+    }
+
     /// For `n` vehicles (leader `leader`), `n_obstacles` obstacles, control
     /// period `dt`, danger distances (obstacle R_danger, vehicle), goal and
     /// its tolerance.

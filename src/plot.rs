@@ -6,7 +6,7 @@
 //! Drawn with `plotters`' bitmap backend; the text uses the DejaVu Sans font
 //! embedded in the binary, so no system font is needed.
 
-use crate::control::closed_loop::PeriodRecord;
+use crate::sim::PeriodRecord;
 use crate::{Error, Result};
 use plotters::prelude::*;
 use std::path::Path;

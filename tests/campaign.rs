@@ -8,9 +8,9 @@ use auv_formation::campaign::{
     self, check_feasible, collisions, goal_slots, scenario_seed, CampaignOptions, CampaignSummary,
     Distributions, Row, CSV_COLUMNS,
 };
-use auv_formation::cli::simulate::{apply_overrides, simulate};
 use auv_formation::config::{CurrentKind, ObstacleMotion, Role, Scenario};
 use auv_formation::metrics::MetricsAccumulator;
+use auv_formation::sim::{simulate, Overrides, WorldKind};
 use proptest::prelude::*;
 use std::path::Path;
 
@@ -279,9 +279,14 @@ fn small_campaign_threads_csv_and_replay() {
     let row = &rows1[2];
     let file = one.path().join("failures").join("2.toml");
     let mut s = Scenario::load(&file).unwrap();
-    apply_overrides(&mut s, None, None, Some(row.seed)).unwrap();
+    Overrides {
+        seed: Some(row.seed),
+        ..Overrides::default()
+    }
+    .apply(&mut s)
+    .unwrap();
     assert_eq!(s, options(one.path(), 1).scenario(2).unwrap());
-    let out = simulate(&s, "plant", false, false).unwrap();
+    let out = simulate(&s, WorldKind::Plant, false, &mut |_, _| {}).unwrap();
     same_but_tc(&campaign::row_of(2, &s, &out.summary, 1.6), row);
     // ... and through `auv-formation simulate --scenario … --seed …`
     let replay = tempfile::tempdir().unwrap();

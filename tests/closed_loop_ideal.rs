@@ -9,10 +9,8 @@
 //! its heading looks ahead along it.
 
 use auv_formation::config::{ObstacleConfig, Scenario};
-use auv_formation::control::closed_loop::{
-    build_formation, run, IdealWorld, RunOptions, RunOutput,
-};
 use auv_formation::control::model::wrap_angle;
+use auv_formation::sim::{build_formation, run, IdealWorld, RunOptions, RunOutput};
 
 fn fly(s: &Scenario, seed: u64, opts: &RunOptions, threads: usize) -> RunOutput {
     let mut f = build_formation(s, seed).unwrap();

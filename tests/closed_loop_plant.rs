@@ -2,8 +2,8 @@
 //! independent of the number of threads.
 
 use auv_formation::config::Scenario;
-use auv_formation::control::closed_loop::{build_formation, run, OceanWorld, RunOptions};
 use auv_formation::metrics::Summary;
+use auv_formation::sim::{build_formation, run, OceanWorld, RunOptions};
 
 fn fly(s: &Scenario, threads: usize) -> Summary {
     let mut f = build_formation(s, s.seed).unwrap();

@@ -5,8 +5,8 @@
 //! another instant.
 
 use auv_formation::config::Scenario;
-use auv_formation::control::closed_loop::{build_formation, OceanWorld, World};
 use auv_formation::control::{Agent, Formation, Observation};
+use auv_formation::sim::{build_formation, OceanWorld, World};
 use auv_formation::Error;
 
 fn light() -> Scenario {

@@ -6,8 +6,8 @@
 mod fmu_support;
 
 use auv_formation::config::Scenario;
-use auv_formation::control::closed_loop::{build_formation, run, OceanWorld, RunOptions};
 use auv_formation::fmi2::types::*;
+use auv_formation::sim::{build_formation, run, OceanWorld, RunOptions};
 use fmu_support::{commands, root, wiring, Inst, Which};
 
 const DURATION: f64 = 5.0;

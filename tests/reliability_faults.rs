@@ -17,9 +17,6 @@
 
 use auv_formation::config::faults::{ActuatorName, BroadcastLoss, StuckActuator};
 use auv_formation::config::{ObstacleConfig, Scenario};
-use auv_formation::control::closed_loop::{
-    build_formation, run, OceanWorld, RunOptions, RunOutput, World,
-};
 use auv_formation::control::Faults;
 use auv_formation::ffi::control::*;
 use auv_formation::ffi::plant::*;
@@ -30,6 +27,7 @@ use auv_formation::fmu::common::{
 };
 use auv_formation::fmu::controller::AuvFormationController;
 use auv_formation::fmu::plant::AuvFormationPlant;
+use auv_formation::sim::{build_formation, run, OceanWorld, RunOptions, RunOutput, World};
 use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
 

@@ -4,9 +4,9 @@
 #![allow(unsafe_code)]
 
 use auv_formation::config::Scenario;
-use auv_formation::control::closed_loop::build_formation;
 use auv_formation::ffi::optimizer::*;
 use auv_formation::ffi::AuvfStatus;
+use auv_formation::sim::build_formation;
 use std::ffi::c_void;
 use std::ptr::null_mut;
 use std::time::Duration;

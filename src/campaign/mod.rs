@@ -1,7 +1,7 @@
 //! The random-scenario safety campaign (`auv-formation campaign`): many
 //! feasible random worlds ([`generator`]), each flown to the end with the
 //! same in-process closed loop as `auv-formation simulate`
-//! ([`crate::cli::simulate::simulate`]), in parallel over a number of
+//! ([`crate::sim::simulate`]), in parallel over a number of
 //! threads that does not change any result, and summarised as
 //! `campaign.csv`, `summary.md`, `summary.json` and one replayable scenario
 //! file per failing scenario (`failures/<id>.toml`). See `docs/campaign.md`.
@@ -185,7 +185,7 @@ pub fn row_of(id: u64, s: &Scenario, m: &Summary, collision_distance: f64) -> Ro
 /// Run one scenario to the end exactly as `auv-formation simulate` does
 /// (plant world, no record) and make its row.
 pub fn run_scenario(id: u64, s: &Scenario, collision_distance: f64) -> Row {
-    match crate::cli::simulate::simulate(s, "plant", false, false) {
+    match crate::sim::simulate(s, crate::sim::WorldKind::Plant, false, &mut |_, _| {}) {
         Ok(out) => Row {
             goal_danger_margin: out.goal_danger_margin,
             ..row_of(id, s, &out.summary, collision_distance)

@@ -6,7 +6,7 @@
 //! deterministic, so the tables do not depend on the number of threads
 //! (except Tc, which is a wall-time measurement).
 
-use super::simulate::{apply_overrides, simulate};
+use super::simulate::{overrides, parse_world};
 use crate::config::Scenario;
 use crate::metrics::Summary;
 use crate::{Error, Result};
@@ -119,6 +119,7 @@ pub fn main(args: &ExperimentArgs) -> Result<()> {
             }
         }
     }
+    let world = parse_world(&args.world)?;
     let threads = args
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
@@ -134,8 +135,9 @@ pub fn main(args: &ExperimentArgs) -> Result<()> {
                     break;
                 };
                 let mut s = base.clone();
-                let r = apply_overrides(&mut s, Some(o), Some(w), Some(seed))
-                    .and_then(|_| simulate(&s, &args.world, false, false))
+                let r = overrides(Some(o), Some(w), Some(seed))
+                    .and_then(|ov| ov.apply(&mut s))
+                    .and_then(|_| crate::sim::simulate(&s, world, false, &mut |_, _| {}))
                     .map(|out| (out.summary, out.goal_danger_margin));
                 if let Ok(mut v) = results.lock() {
                     v.push((oi, wi, seed, r));

@@ -6,10 +6,8 @@
 
 use crate::config::control::WindowMode;
 use crate::config::Scenario;
-use crate::control::closed_loop::{
-    build_formation, run, IdealWorld, OceanWorld, RunOptions, RunOutput, World,
-};
 use crate::metrics::Summary;
+use crate::sim::{Overrides, RunOutput, Window, WorldKind};
 use crate::{Error, Result};
 use std::path::{Path, PathBuf};
 
@@ -47,78 +45,46 @@ pub struct SimulateArgs {
     pub quiet: bool,
 }
 
-/// Apply the command-line overrides to a scenario.
+/// The overrides of the command-line flags `--optimizer`, `--window` and
+/// `--seed`.
 ///
 /// # Errors
 /// [`Error::InvalidInput`] for an unknown optimizer or window.
-pub fn apply_overrides(
-    s: &mut Scenario,
+pub fn overrides(
     optimizer: Option<&str>,
     window: Option<&str>,
     seed: Option<u64>,
-) -> Result<()> {
-    if let Some(o) = optimizer {
-        s.optimizer.algorithm = o.parse()?;
-    }
-    if let Some(w) = window {
-        let w = w.trim();
-        if w.eq_ignore_ascii_case("adaptive") {
-            s.controller.window = WindowMode::Adaptive;
-        } else {
-            let p: usize = w.parse().map_err(|_| {
-                Error::input(
-                    "--window",
-                    format!("`{w}`: expected `adaptive` or a number"),
-                )
-            })?;
-            s.controller.window = WindowMode::Fixed;
-            s.controller.fixed_window = p;
-        }
-    }
-    if let Some(seed) = seed {
-        s.seed = seed;
-    }
-    s.validate()
+) -> Result<Overrides> {
+    Ok(Overrides {
+        seed,
+        optimizer: optimizer.map(str::parse).transpose()?,
+        window: window.map(|w| Window::parse(w, "--window")).transpose()?,
+        ..Overrides::default()
+    })
 }
 
-/// Run the closed loop of `s` in the given world (`plant` or `ideal`),
-/// with an optional progress bar.
+/// Run the closed loop of `s` in the given world, with an optional
+/// progress bar.
 ///
 /// # Errors
-/// As [`run`]; an unknown world.
-pub fn simulate(s: &Scenario, world: &str, record: bool, progress: bool) -> Result<RunOutput> {
-    let mut formation = build_formation(s, s.seed)?;
-    let mut w: Box<dyn World> = match world {
-        "plant" => Box::new(OceanWorld::new(s)?),
-        "ideal" => Box::new(IdealWorld::new(s, [0.0; 3])),
-        other => {
-            return Err(Error::input(
-                "--world",
-                format!("`{other}`: expected `plant` or `ideal`"),
-            ))
-        }
-    };
-    let opts = RunOptions {
-        record,
-        ..RunOptions::default()
-    };
-    if progress {
-        let bar = indicatif::ProgressBar::new(s.control_steps() as u64);
-        bar.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} periods",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        let out = run(s, w.as_mut(), &mut formation, &opts, &mut |k, n| {
-            bar.set_length(n as u64);
-            bar.set_position(k as u64);
-        });
-        bar.finish_and_clear();
-        out
-    } else {
-        run(s, w.as_mut(), &mut formation, &opts, &mut |_, _| {})
+/// As [`crate::sim::simulate`].
+pub fn simulate(s: &Scenario, world: WorldKind, record: bool, progress: bool) -> Result<RunOutput> {
+    if !progress {
+        return crate::sim::simulate(s, world, record, &mut |_, _| {});
     }
+    let bar = indicatif::ProgressBar::new(s.control_steps() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} periods",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let out = crate::sim::simulate(s, world, record, &mut |k, n| {
+        bar.set_length(n as u64);
+        bar.set_position(k as u64);
+    });
+    bar.finish_and_clear();
+    out
 }
 
 /// The `simulate` command.
@@ -127,20 +93,26 @@ pub fn simulate(s: &Scenario, world: &str, record: bool, progress: bool) -> Resu
 /// Scenario, run and file errors.
 pub fn main(args: &SimulateArgs) -> Result<()> {
     let mut s = Scenario::load(&args.scenario)?;
-    apply_overrides(
-        &mut s,
-        args.optimizer.as_deref(),
-        args.window.as_deref(),
-        args.seed,
-    )?;
-    if let Some(t) = args.threads {
-        s.controller.threads = t.max(1);
+    let world = parse_world(&args.world)?;
+    Overrides {
+        threads: args.threads,
+        ..overrides(args.optimizer.as_deref(), args.window.as_deref(), args.seed)?
     }
+    .apply(&mut s)?;
     std::fs::create_dir_all(&args.out).map_err(|e| Error::io(&args.out, e))?;
-    let out = simulate(&s, &args.world, true, !args.quiet)?;
+    let out = simulate(&s, world, true, !args.quiet)?;
     write_outputs(&args.out, &s, &out, !args.no_plots)?;
     print!("{}", run_markdown(&s, &out));
     Ok(())
+}
+
+/// The world of the `--world` flag.
+///
+/// # Errors
+/// [`Error::InvalidInput`] naming `--world`.
+pub fn parse_world(text: &str) -> Result<WorldKind> {
+    text.parse()
+        .map_err(|_| Error::input("--world", format!("`{text}`: expected `plant` or `ideal`")))
 }
 
 /// Write `trajectory.csv`, `summary.json`, `summary.md` and (optionally) the

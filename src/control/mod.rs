@@ -4,7 +4,7 @@
 //! danger-zone constraint ([`cost`], Eqs. 13–18), adaptive prediction window
 //! ([`window`], Eq. 30), obstacle tracks from the vehicle's own sonar
 //! ([`tracker`]), one vehicle's controller ([`Agent`]) and the formation with
-//! its broadcasts ([`Formation`]); [`closed_loop`] flies them against the
+//! its broadcasts ([`Formation`]); [`crate::sim`] flies them against the
 //! plant.
 //!
 //! ## Driving an agent from outside
@@ -19,7 +19,6 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod agent;
-pub mod closed_loop;
 pub mod cost;
 pub mod detour;
 pub mod fault;

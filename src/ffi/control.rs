@@ -22,12 +22,12 @@ use super::{guard, ptr, AuvfStatus, FfiError};
 use crate::config::control::MAX_WINDOW;
 use crate::config::Scenario;
 use crate::control::agent::{Agent, Broadcast, StepReport, TrajectoryPoint};
-use crate::control::closed_loop::build_formation;
 use crate::control::fault::{ActuatorMonitor, Faults};
 use crate::control::formation::{agent_seed, Formation};
 use crate::control::model::VehicleState;
 use crate::control::tracker::Observation;
 use crate::metrics::MetricsAccumulator;
+use crate::sim::{build_formation, record_period, record_solves, PeriodScratch, SafetyProbe};
 use std::ffi::c_char;
 
 /// Number of predicted points in a broadcast (the largest prediction window).
@@ -877,12 +877,11 @@ pub unsafe extern "C" fn auvf_agent_free(agent: *mut AuvfAgent) {
 /// The metrics of a run (opaque).
 pub struct AuvfMetrics {
     inner: MetricsAccumulator,
-    etas: Vec<[f64; 5]>,
-    nus: Vec<[f64; 5]>,
-    positions: Vec<[f64; 3]>,
-    desired: Vec<Option<[f64; 3]>>,
-    truth: Vec<([f64; 3], f64)>,
+    n: usize,
     leader: usize,
+    states: Vec<VehicleState>,
+    scratch: PeriodScratch,
+    probe: SafetyProbe,
 }
 
 /// Start the metrics of a run of `plant`'s scenario (records the initial
@@ -903,42 +902,22 @@ pub unsafe extern "C" fn auvf_metrics_new(
                 let s = &p.scenario;
                 let n = p.ocean.n_vehicles();
                 let mut m = AuvfMetrics {
-                    inner: MetricsAccumulator::new(
-                        n,
-                        s.leader_index(),
-                        s.obstacles.len(),
-                        s.simulation.control_period,
-                        (s.zones.obstacle_danger, s.zones.vehicle_danger),
-                        s.goal.position,
-                        s.goal.tolerance,
-                    ),
-                    etas: vec![[0.0; 5]; n],
-                    nus: vec![[0.0; 5]; n],
-                    positions: vec![[0.0; 3]; n],
-                    desired: vec![None; n],
-                    truth: Vec::with_capacity(s.obstacles.len()),
+                    inner: MetricsAccumulator::for_scenario(s),
+                    n,
                     leader: s.leader_index(),
+                    states: Vec::with_capacity(n),
+                    scratch: PeriodScratch::default(),
+                    probe: SafetyProbe::default(),
                 };
-                record_safety(&mut m, p, 0.0);
+                m.probe.record_ocean(&mut m.inner, 0.0, &p.ocean);
                 Ok(m)
             })
         }
     })
 }
 
-fn record_safety(m: &mut AuvfMetrics, p: &AuvfPlant, h: f64) {
-    m.truth.clear();
-    m.truth
-        .extend(p.ocean.obstacles().iter().map(|o| (o.center, o.radius)));
-    for (i, pos) in m.positions.iter_mut().enumerate() {
-        let e = p.ocean.vehicle(i).eta;
-        *pos = [e[0], e[1], e[2]];
-    }
-    m.inner.record_safety(h, &m.positions, &m.truth);
-}
-
 fn check_sizes(m: &AuvfMetrics, p: &AuvfPlant, f: Option<&AuvfFormation>) -> Result<(), FfiError> {
-    let n = m.etas.len();
+    let n = m.n;
     if p.ocean.n_vehicles() != n || f.is_some_and(|f| f.inner.len() != n) {
         return Err(FfiError::invalid(
             "plant/formation",
@@ -971,17 +950,23 @@ pub unsafe extern "C" fn auvf_metrics_record_period(
         if !t.is_finite() {
             return Err(FfiError::invalid("t", "not finite"));
         }
-        let leader = VehicleState {
-            eta: p.ocean.vehicle(m.leader).eta,
-            nu: p.ocean.vehicle(m.leader).nu,
-        };
-        for i in 0..m.etas.len() {
+        m.states.clear();
+        m.states.extend((0..m.n).map(|i| {
             let v = p.ocean.vehicle(i);
-            m.etas[i] = v.eta;
-            m.nus[i] = v.nu;
-            m.desired[i] = f.inner.agents()[i].desired_position(Some(&leader));
-        }
-        m.inner.record_period(t, &m.etas, &m.nus, &m.desired);
+            VehicleState {
+                eta: v.eta,
+                nu: v.nu,
+            }
+        }));
+        record_period(
+            &mut m.inner,
+            &mut m.scratch,
+            &f.inner,
+            m.leader,
+            t,
+            &m.states,
+            None,
+        );
         Ok(())
     })
 }
@@ -1001,21 +986,10 @@ pub unsafe extern "C" fn auvf_metrics_record_solves(
         let m = unsafe { ptr::as_mut(metrics, "metrics") }?;
         // SAFETY: per the contract.
         let f = unsafe { ptr::as_ref(formation, "formation") }?;
-        if f.inner.len() != m.etas.len() {
+        if f.inner.len() != m.n {
             return Err(FfiError::invalid("formation", "vehicle count differs"));
         }
-        for i in 0..f.inner.len() {
-            match (f.inner.failed(i), f.inner.report(i)) {
-                (false, Some(r)) => m.inner.record_solve(
-                    i,
-                    r.cpu.as_secs_f64(),
-                    r.elapsed.as_secs_f64(),
-                    r.window,
-                    r.feasible,
-                ),
-                _ => m.inner.record_failure(),
-            }
-        }
+        record_solves(&f.inner, &mut m.inner);
         Ok(())
     })
 }
@@ -1043,7 +1017,7 @@ pub unsafe extern "C" fn auvf_metrics_record_safety(
                 format!("must be finite and >= 0, got {h}"),
             ));
         }
-        record_safety(m, p, h);
+        m.probe.record_ocean(&mut m.inner, h, &p.ocean);
         Ok(())
     })
 }

@@ -40,17 +40,16 @@ pub extern "C" fn auvf_scenario_config_default() -> AuvfScenarioConfig {
 
 /// The paper's scenario with the overrides of `c`, validated.
 pub(crate) fn from_config(c: &AuvfScenarioConfig) -> Result<Scenario, FfiError> {
-    let mut s = Scenario {
-        seed: c.seed,
-        ..Scenario::default()
-    };
+    let mut s = Scenario::default();
     s.simulation.control_period = c.control_period;
     s.simulation.plant_step = c.plant_step;
-    s.simulation.duration = c.duration;
-    if !c.current_enabled {
-        s.current.kind = crate::config::CurrentKind::None;
+    crate::sim::Overrides {
+        seed: Some(c.seed),
+        duration: Some(c.duration),
+        current: Some(c.current_enabled),
+        ..crate::sim::Overrides::default()
     }
-    s.validate()?;
+    .apply(&mut s)?;
     Ok(s)
 }
 

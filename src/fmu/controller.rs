@@ -63,17 +63,15 @@ use super::common::{
     auv, check_fits, load_scenario, model_info, seed_of, COMMAND_NAMES, DEFAULT_SCENARIO,
     ETA_NAMES, MAX_VEHICLES, NU_NAMES, SONAR_NAMES, SONAR_SLOTS,
 };
-use crate::config::control::{WindowMode, MAX_WINDOW};
-use crate::config::{FaultsConfig, Scenario};
-use crate::control::closed_loop::build_formation;
+use crate::config::Scenario;
 use crate::control::model::VehicleState;
 use crate::control::tracker::Observation;
-use crate::control::Formation;
 use crate::fmi2::{
     decode_state, encode_state, Experiment, Fmi2Model, FmiError, InstanceContext, ModelInfo,
     VariableTable,
 };
 use crate::metrics::{MetricsAccumulator, Summary};
+use crate::sim::{Controller, Overrides, Window};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -133,19 +131,7 @@ pub struct AuvFormationController {
     log: Vec<Sample>,
     unrecorded: u64,
     #[serde(skip)]
-    formation: Option<Formation>,
-}
-
-fn accumulator(s: &Scenario) -> MetricsAccumulator {
-    MetricsAccumulator::new(
-        s.vehicles.len(),
-        s.leader_index(),
-        s.obstacles.len(),
-        s.simulation.control_period,
-        (s.zones.obstacle_danger, s.zones.vehicle_danger),
-        s.goal.position,
-        s.goal.tolerance,
-    )
+    control: Option<Controller>,
 }
 
 /// Pose and body velocity from the ten state inputs of one vehicle.
@@ -168,36 +154,23 @@ impl AuvFormationController {
     /// The scenario with every parameter applied.
     fn configured(&self) -> Result<Scenario, FmiError> {
         let mut s = load_scenario(&self.scenario_path, self.resource_dir.as_deref())?;
-        s.seed = seed_of(self.seed, s.seed);
         let o = self.optimizer.trim();
-        if !o.is_empty() {
-            s.optimizer.algorithm = o
-                .parse()
-                .map_err(|e| FmiError::error(format!("parameter `optimizer`: {e}")))?;
-        }
         let w = self.window.trim();
-        if w.eq_ignore_ascii_case("adaptive") {
-            s.controller.window = WindowMode::Adaptive;
-        } else if !w.is_empty() {
-            let p: usize = w.parse().map_err(|_| {
-                FmiError::error(format!(
-                    "parameter `window` = `{w}`: expected `adaptive`, empty (the scenario's) or a window 1..{MAX_WINDOW}"
-                ))
-            })?;
-            if !(1..=MAX_WINDOW).contains(&p) {
-                return Err(FmiError::error(format!(
-                    "parameter `window` = {p} is outside 1..{MAX_WINDOW}"
-                )));
-            }
-            s.controller.window = WindowMode::Fixed;
-            s.controller.fixed_window = p;
+        Overrides {
+            seed: Some(seed_of(self.seed, s.seed)),
+            optimizer: (!o.is_empty())
+                .then(|| o.parse())
+                .transpose()
+                .map_err(|e| FmiError::error(format!("parameter `optimizer`: {e}")))?,
+            window: (!w.is_empty())
+                .then(|| Window::parse(w, "parameter `window`"))
+                .transpose()
+                .map_err(err)?,
+            threads: (self.threads > 0).then_some(self.threads as usize),
+            duration: (self.duration > 0.0).then_some(self.duration),
+            current: None,
         }
-        if self.threads > 0 {
-            s.controller.threads = self.threads as usize;
-        }
-        if self.duration > 0.0 {
-            s.simulation.duration = self.duration;
-        }
+        .apply_unchecked(&mut s);
         if self.g1 >= 0.0 {
             s.controller.g1 = self.g1;
         }
@@ -212,8 +185,8 @@ impl AuvFormationController {
 
     fn build(&mut self, start_time: f64) -> Result<(), FmiError> {
         let s = self.configured()?;
-        self.formation = Some(build_formation(&s, s.seed).map_err(err)?);
-        self.metrics = accumulator(&s);
+        self.control = Some(Controller::new(&s, s.seed).map_err(err)?);
+        self.metrics = MetricsAccumulator::for_scenario(&s);
         let tp = s.simulation.control_period;
         self.k_rec = (start_time / tp - 1e-9).ceil().max(0.0) as u64;
         // compensating, the first sample is one step before the first
@@ -250,25 +223,18 @@ impl AuvFormationController {
     }
 
     /// Observe (unless `observe` is false), record the period and (if
-    /// `solve`) solve: one period of [`crate::control::closed_loop::run`].
+    /// `solve`) solve: the controller's half of a period
+    /// ([`crate::sim::Controller`]), as `auv-formation simulate` runs it.
     fn sample(&mut self, t: f64, observe: bool, solve: bool) -> Result<(), FmiError> {
         let (states, contacts) = self.inputs();
-        let f = self.formation.as_mut().ok_or_else(uninitialized)?;
-        let faults = &self.scenario.faults;
-        apply(f, faults, t, 0.0, &states, &contacts, observe, false)?;
+        let c = self.control.as_mut().ok_or_else(uninitialized)?;
+        if observe {
+            observe_all(c, t, 0.0, &states, &contacts)?;
+        }
         self.record(t, None)?;
         if solve {
-            let f = self.formation.as_mut().ok_or_else(uninitialized)?;
-            apply(
-                f,
-                &self.scenario.faults,
-                t,
-                0.0,
-                &states,
-                &contacts,
-                false,
-                true,
-            )?;
+            let c = self.control.as_mut().ok_or_else(uninitialized)?;
+            c.solve(t);
             self.outputs_after_solve();
         }
         self.log_sample(t, 0.0, observe, solve, states, contacts);
@@ -280,12 +246,11 @@ impl AuvFormationController {
     /// solve.
     fn sample_ahead(&mut self, t: f64, lead: f64) -> Result<(), FmiError> {
         let (states, contacts) = self.inputs();
-        let leader = self.scenario.leader_index();
-        let f = self.formation.as_mut().ok_or_else(uninitialized)?;
-        let faults = &self.scenario.faults;
-        apply(f, faults, t, lead, &states, &contacts, true, false)?;
-        self.pending_leader = f.agents()[leader].desired_position(None);
-        apply(f, faults, t, lead, &states, &contacts, false, true)?;
+        let c = self.control.as_mut().ok_or_else(uninitialized)?;
+        observe_all(c, t, lead, &states, &contacts)?;
+        let leader = c.leader();
+        self.pending_leader = c.formation().agents()[leader].desired_position(None);
+        c.solve(t + lead);
         self.outputs_after_solve();
         self.log_sample(t, lead, true, true, states, contacts);
         Ok(())
@@ -297,20 +262,10 @@ impl AuvFormationController {
     /// the one kept by the sample made for `t`).
     fn record(&mut self, t: f64, leader_desired: Option<[f64; 3]>) -> Result<(), FmiError> {
         let n = self.n();
-        let f = self.formation.as_ref().ok_or_else(uninitialized)?;
-        let states = &self.states[..n];
-        let li = self.scenario.leader_index();
-        let leader = vehicle_state(&states[li]);
-        let etas: Vec<[f64; 5]> = states.iter().map(|x| vehicle_state(x).eta).collect();
-        let nus: Vec<[f64; 5]> = states.iter().map(|x| vehicle_state(x).nu).collect();
-        let desired: Vec<Option<[f64; 3]>> = (0..n)
-            .map(|i| match (i == li, leader_desired) {
-                (true, Some(d)) => Some(d),
-                _ => f.agents()[i].desired_position(Some(&leader)),
-            })
-            .collect();
-        self.metrics.record_period(t, &etas, &nus, &desired);
-        for (i, d) in desired.iter().enumerate() {
+        let states: Vec<VehicleState> = self.states[..n].iter().map(vehicle_state).collect();
+        let c = self.control.as_mut().ok_or_else(uninitialized)?;
+        c.record_period(&mut self.metrics, t, &states, leader_desired);
+        for (i, d) in c.desired().iter().enumerate() {
             self.desired[i] = d.unwrap_or([f64::NAN; 3]);
         }
         Ok(())
@@ -319,24 +274,14 @@ impl AuvFormationController {
     /// Copy every agent's solve into the outputs and the metrics.
     fn outputs_after_solve(&mut self) {
         let n = self.n();
-        let Some(f) = self.formation.as_ref() else {
+        let Some(c) = self.control.as_ref() else {
             return;
         };
+        c.record_solves(&mut self.metrics);
+        let f = c.formation();
         for i in 0..n {
-            match (f.failed(i), f.report(i)) {
-                (false, Some(r)) => {
-                    self.metrics.record_solve(
-                        i,
-                        r.cpu.as_secs_f64(),
-                        r.elapsed.as_secs_f64(),
-                        r.window,
-                        r.feasible,
-                    );
-                }
-                _ => self.metrics.record_failure(),
-            }
             let rep = f.report(i);
-            self.commands[i] = f.command(i).unwrap_or([0.0; 5]);
+            self.commands[i] = c.command(i);
             self.windows[i] = rep.map_or(0, |r| r.window as i32);
             self.costs[i] = rep.map_or(0.0, |r| r.cost);
             self.elapsed[i] = rep.map_or(0.0, |r| r.elapsed.as_secs_f64());
@@ -355,9 +300,9 @@ impl AuvFormationController {
         states: Vec<[f64; 10]>,
         contacts: Vec<Vec<[f64; 4]>>,
     ) {
-        if let Some(f) = self.formation.as_ref() {
+        if let Some(c) = self.control.as_ref() {
             for i in 0..self.n() {
-                self.faults[i] = f.faults(i).bits() as i32;
+                self.faults[i] = c.formation().faults(i).bits() as i32;
             }
         }
         if observe && self.history {
@@ -382,39 +327,23 @@ impl AuvFormationController {
     }
 }
 
-/// Feed one sample to the formation and (if `solve`) solve, with the
-/// scenario's broadcast losses applied.
-#[allow(clippy::too_many_arguments)]
-fn apply(
-    f: &mut Formation,
-    faults: &FaultsConfig,
+/// Give every vehicle its sample at `t` for a command that applies `lead`
+/// seconds later.
+fn observe_all(
+    c: &mut Controller,
     t: f64,
     lead: f64,
     states: &[[f64; 10]],
     contacts: &[Vec<[f64; 4]>],
-    observe: bool,
-    solve: bool,
 ) -> Result<(), FmiError> {
-    if observe {
-        let mut obs = Vec::with_capacity(SONAR_SLOTS);
-        for (i, x) in states.iter().enumerate() {
-            obs.clear();
-            obs.extend(contacts[i].iter().map(|c| Observation {
-                position: [c[0], c[1], c[2]],
-                radius: c[3],
-            }));
-            f.observe_ahead(i, t, vehicle_state(x), &obs, lead)
-                .map_err(err)?;
-        }
-    }
-    if solve {
-        for b in &faults.broadcast_loss {
-            if t + lead >= b.from {
-                f.set_link(b.vehicle, false);
-            }
-        }
-        // a failed solve is reported per vehicle; the agent holds its command
-        let _ = f.step();
+    let mut obs = Vec::with_capacity(SONAR_SLOTS);
+    for (i, x) in states.iter().enumerate() {
+        obs.clear();
+        obs.extend(contacts[i].iter().map(|c| Observation {
+            position: [c[0], c[1], c[2]],
+            radius: c[3],
+        }));
+        c.observe(i, t, vehicle_state(x), &obs, lead).map_err(err)?;
     }
     Ok(())
 }
@@ -648,7 +577,7 @@ impl Fmi2Model for AuvFormationController {
             feasible: [false; MAX_VEHICLES],
             failed: [false; MAX_VEHICLES],
             faults: [0; MAX_VEHICLES],
-            metrics: accumulator(&s),
+            metrics: MetricsAccumulator::for_scenario(&s),
             scenario: s,
             k_next: 0,
             k_rec: 0,
@@ -657,7 +586,7 @@ impl Fmi2Model for AuvFormationController {
             finalized: false,
             log: Vec::new(),
             unrecorded: 0,
-            formation: None,
+            control: None,
         })
     }
 
@@ -684,8 +613,9 @@ impl Fmi2Model for AuvFormationController {
                 self.k_rec += 1;
             }
             let tk = self.k_next as f64 * tp;
-            let first = self.formation.as_ref().is_some_and(|f| {
-                f.agents()
+            let first = self.control.as_ref().is_some_and(|c| {
+                c.formation()
+                    .agents()
                     .first()
                     .is_some_and(|a| a.observed_at().is_none())
             });
@@ -742,20 +672,14 @@ impl Fmi2Model for AuvFormationController {
     fn load_state(&mut self, bytes: &[u8]) -> Result<(), FmiError> {
         let mut m: AuvFormationController = decode_state(bytes)?;
         let s = &m.scenario;
-        let mut f = build_formation(s, s.seed).map_err(err)?;
+        let mut c = Controller::new(s, s.seed).map_err(err)?;
         for smp in &m.log {
-            apply(
-                &mut f,
-                &s.faults,
-                smp.t,
-                smp.lead,
-                &smp.states,
-                &smp.contacts,
-                true,
-                smp.solved,
-            )?;
+            observe_all(&mut c, smp.t, smp.lead, &smp.states, &smp.contacts)?;
+            if smp.solved {
+                c.solve(smp.t + smp.lead);
+            }
         }
-        m.formation = Some(f);
+        m.control = Some(c);
         *self = m;
         Ok(())
     }

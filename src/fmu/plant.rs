@@ -9,9 +9,9 @@
 //! `auv-formation simulate`) and the stop-at-goal flag.
 //!
 //! `fmi2DoStep(t, h)` applies the commands and advances the ocean in
-//! `n = max(1, round(h / plant_step))` equal steps of `h / n` — the same
-//! calls as [`crate::control::closed_loop::run`] makes for one control
-//! period — checking the danger zones after each.
+//! `n = max(1, round(h / plant_step))` equal steps of `h / n` — the plant's
+//! half of a period of [`crate::sim`], as `auv-formation simulate` runs
+//! it — checking the danger zones after each.
 //!
 //! ## References
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698, Section 4.1.
@@ -21,7 +21,6 @@ use super::common::{
     auv, load_scenario, model_info, seed_of, COMMAND_NAMES, DEFAULT_SCENARIO, ETA_NAMES,
     MAX_OBSTACLES, MAX_VEHICLES, NU_NAMES, SONAR_NAMES, SONAR_SLOTS,
 };
-use crate::config::CurrentKind;
 use crate::config::Scenario;
 use crate::fmi2::{
     decode_state, encode_state, Experiment, Fmi2Model, FmiError, InstanceContext, ModelInfo,
@@ -29,18 +28,9 @@ use crate::fmi2::{
 };
 use crate::metrics::{MetricsAccumulator, Summary};
 use crate::plant::{Contact, Ocean, VehicleState};
+use crate::sim::{GoalHold, SafetyProbe};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
-
-/// Seconds the leader must stay within the goal tolerance before
-/// `mission.complete` (as `auv-formation simulate`).
-pub const GOAL_HOLD: f64 = 10.0;
-
-/// Relative tolerance of step lengths: masters on integer time (libcosim)
-/// pass h as a difference of nanosecond time points, which varies in the
-/// last bits, so steps this close count as the same step, and a hold of
-/// such steps this close to `GOAL_HOLD` as complete.
-const STEP_REL_TOL: f64 = 1e-9;
 
 /// The plant FMU model (its whole state is one serde value).
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -55,24 +45,13 @@ pub struct AuvFormationPlant {
     ocean: Ocean,
     metrics: MetricsAccumulator,
     sonar: Vec<Vec<[f64; 4]>>,
-    settled: u64,
-    last_h: f64,
+    hold: GoalHold,
     #[serde(skip)]
     scratch: Vec<Contact>,
     #[serde(skip)]
+    probe: SafetyProbe,
+    #[serde(skip)]
     warnings: Vec<String>,
-}
-
-fn accumulator(s: &Scenario) -> MetricsAccumulator {
-    MetricsAccumulator::new(
-        s.vehicles.len(),
-        s.leader_index(),
-        s.obstacles.len(),
-        s.simulation.control_period,
-        (s.zones.obstacle_danger, s.zones.vehicle_danger),
-        s.goal.position,
-        s.goal.tolerance,
-    )
 }
 
 impl AuvFormationPlant {
@@ -82,21 +61,21 @@ impl AuvFormationPlant {
         } else {
             Scenario::default()
         };
-        s.seed = seed_of(self.seed, s.seed);
-        if !self.current_enabled {
-            s.current.kind = CurrentKind::None;
+        crate::sim::Overrides {
+            seed: Some(seed_of(self.seed, s.seed)),
+            current: Some(self.current_enabled),
+            ..crate::sim::Overrides::default()
         }
-        s.validate()
-            .map_err(|e| FmiError::error(format!("scenario: {e}")))?;
+        .apply(&mut s)
+        .map_err(|e| FmiError::error(format!("scenario: {e}")))?;
         let mut ocean = Ocean::new(&s)?;
         if start_time != 0.0 {
             ocean = ocean.with_start_time(start_time)?;
         }
-        self.metrics = accumulator(&s);
+        self.metrics = MetricsAccumulator::for_scenario(&s);
         self.ocean = ocean;
         self.scenario = s;
-        self.settled = 0;
-        self.last_h = 0.0;
+        self.hold = GoalHold::default();
         self.refresh_sonar();
         Ok(())
     }
@@ -116,19 +95,7 @@ impl AuvFormationPlant {
     }
 
     fn record_safety(&mut self, h: f64) {
-        let truth: Vec<([f64; 3], f64)> = self
-            .ocean
-            .obstacles()
-            .iter()
-            .map(|o| (o.center, o.radius))
-            .collect();
-        let positions: Vec<[f64; 3]> = self
-            .ocean
-            .vehicles()
-            .iter()
-            .map(|v| [v.eta[0], v.eta[1], v.eta[2]])
-            .collect();
-        self.metrics.record_safety(h, &positions, &truth);
+        self.probe.record_ocean(&mut self.metrics, h, &self.ocean);
     }
 
     fn vehicle(&self, i: usize) -> Option<&VehicleState> {
@@ -155,13 +122,8 @@ impl AuvFormationPlant {
 
     fn at_goal(&self) -> bool {
         let l = self.scenario.leader_index();
-        self.vehicle(l).is_some_and(|v| {
-            let g = self.scenario.goal.position;
-            let d =
-                ((v.eta[0] - g[0]).powi(2) + (v.eta[1] - g[1]).powi(2) + (v.eta[2] - g[2]).powi(2))
-                    .sqrt();
-            d <= self.scenario.goal.tolerance
-        })
+        self.vehicle(l)
+            .is_some_and(|v| crate::sim::at_goal(&self.scenario, [v.eta[0], v.eta[1], v.eta[2]]))
     }
 }
 
@@ -302,9 +264,7 @@ impl Fmi2Model for AuvFormationPlant {
             .output()
             .describe("The leader is within the goal tolerance");
         t.boolean("mission.complete", |m| {
-            // steps a few ulps short of h add up short of the hold
-            m.scenario.simulation.stop_at_goal
-                && m.settled as f64 * m.last_h >= GOAL_HOLD * (1.0 - STEP_REL_TOL)
+            m.scenario.simulation.stop_at_goal && m.hold.complete()
         })
         .output()
         .describe("The leader has been at the goal for 10 s at the ends of consecutive steps (only if the scenario stops at the goal): the run may end");
@@ -348,13 +308,13 @@ impl Fmi2Model for AuvFormationPlant {
             current_enabled: true,
             resource_dir: ctx.resource_dir.clone(),
             commands: [[0.0; 5]; MAX_VEHICLES],
-            metrics: accumulator(&s),
+            metrics: MetricsAccumulator::for_scenario(&s),
             ocean: Ocean::new(&s)?,
             scenario: s,
             sonar: Vec::new(),
-            settled: 0,
-            last_h: 0.0,
+            hold: GoalHold::default(),
             scratch: Vec::with_capacity(SONAR_SLOTS),
+            probe: SafetyProbe::default(),
             warnings: Vec::new(),
         };
         m.refresh_sonar();
@@ -372,15 +332,8 @@ impl Fmi2Model for AuvFormationPlant {
     }
 
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), FmiError> {
-        let dt = self.scenario.simulation.plant_step;
-        let ratio = h / dt;
-        if ratio > 1e7 {
-            return Err(FmiError::error(format!(
-                "step {h} s needs more than 1e7 plant steps of {dt} s"
-            )));
-        }
-        let sub = (ratio.round() as usize).max(1);
-        let hs = h / sub as f64;
+        let (sub, hs) = crate::sim::substeps(h, self.scenario.simulation.plant_step)
+            .map_err(|e| FmiError::error(e.to_string()))?;
         for i in 0..self.ocean.n_vehicles() {
             self.ocean.set_command(i, self.commands[i])?;
         }
@@ -389,15 +342,8 @@ impl Fmi2Model for AuvFormationPlant {
             self.record_safety(hs);
         }
         self.refresh_sonar();
-        if self.at_goal() {
-            if (self.last_h - h).abs() > STEP_REL_TOL * h {
-                self.settled = 0;
-            }
-            self.settled += 1;
-        } else {
-            self.settled = 0;
-        }
-        self.last_h = h;
+        let at_goal = self.at_goal();
+        self.hold.update(at_goal, h);
         Ok(())
     }
 
