@@ -8,6 +8,9 @@
 //!
 //! The crate is one core with thin front ends:
 //!
+//! * [`rng`] and [`geom`] — the bottom: the seeded generator and its stream
+//!   splitting, the distance, the angle wrap and the spherical zones; they
+//!   import nothing else of the crate;
 //! * [`config`] — the scenario file (TOML) and its validated configuration;
 //! * [`plant`] — the rigid-body AUV, its actuators, the ocean current, moving
 //!   obstacles and the forward sonar (the "real world" the controller does not
@@ -19,6 +22,12 @@
 //! * [`ffi`] — the C ABI, [`fmi2`] and [`fmu`] — the FMI 2.0 Co-Simulation glue
 //!   and the two FMUs; [`cli`] — the `auv-formation` command;
 //! * [`campaign`] — the random-scenario safety campaign.
+//!
+//! The core is layered; a module imports only those below it: [`rng`],
+//! [`geom`] and [`error`] at the bottom; [`optim`] above [`rng`] (its
+//! parameters come in through [`optim::Settings`]); [`config`] above
+//! [`optim`] and [`geom`]; [`plant`] above [`config`]; [`metrics`] above
+//! [`geom`]; [`control`] above all of them.
 //!
 //! ## References
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698, doi:10.3390/jmse12101698.
@@ -33,9 +42,11 @@ pub mod error;
 pub mod ffi;
 pub mod fmi2;
 pub mod fmu;
+pub mod geom;
 pub mod metrics;
 pub mod optim;
 pub mod plant;
 pub mod plot;
+pub mod rng;
 
 pub use error::{Error, Result};

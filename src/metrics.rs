@@ -1,7 +1,7 @@
-//! Closed-loop figures of merit (paper Section 5.3, SPEC §8): IAE, GS, VC,
-//! Tc, plus the safety and path measures the paper's figures show (minimum
-//! inter-vehicle distance, distance to every danger zone, danger-zone entries
-//! with their duration, time to goal, path length).
+//! Closed-loop figures of merit (paper Section 5.3; `docs/method.md` §8):
+//! IAE, GS, VC, Tc, plus the safety and path measures the paper's figures
+//! show (minimum inter-vehicle distance, distance to every danger zone,
+//! danger-zone entries with their duration, time to goal, path length).
 //!
 //! ```text
 //! IAE = (1/(N H_T)) Σ_i Σ_k ‖y_i(k) − r_i(k)‖            m
@@ -14,6 +14,7 @@
 //! the leader's actual position plus the offset for a follower. Safety is
 //! checked on the ground truth at every plant step.
 
+use crate::geom::{dist, wrap_angle, Sphere};
 use serde::{Deserialize, Serialize};
 
 /// The summary of one closed-loop run (`summary.json`).
@@ -180,7 +181,7 @@ impl MetricsAccumulator {
             let att = [eta[i][3], eta[i][4]];
             if let Some(a) = self.prev_att[i] {
                 let dth = (att[0] - a[0]).abs();
-                let dps = crate::control::model::wrap_angle(att[1] - a[1]).abs();
+                let dps = wrap_angle(att[1] - a[1]).abs();
                 self.gs += (dth + dps).to_degrees();
             }
             self.prev_att[i] = Some(att);
@@ -238,7 +239,8 @@ impl MetricsAccumulator {
         let no = self.min_obstacle.len();
         for i in 0..n {
             for (l, (c, r)) in obstacles.iter().enumerate().take(no) {
-                let m = dist(positions[i], *c) - (r + self.obstacle_danger);
+                let m = dist(positions[i], *c)
+                    - Sphere::new(*c, *r).danger_radius(self.obstacle_danger);
                 self.min_obstacle[l] = self.min_obstacle[l].min(m);
                 self.min_margin = self.min_margin.min(m);
                 self.pair(i * (no + n) + l, m < 0.0, h);
@@ -315,10 +317,6 @@ fn finite_or(v: f64, d: f64) -> f64 {
     } else {
         d
     }
-}
-
-fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
 #[cfg(test)]

@@ -7,6 +7,7 @@
 //! embedded in the binary, so no system font is needed.
 
 use crate::control::closed_loop::PeriodRecord;
+use crate::geom::Sphere;
 use crate::{Error, Result};
 use plotters::prelude::*;
 use std::path::Path;
@@ -212,7 +213,12 @@ pub fn write_figures(
     let zones = |view: fn(&[f64; 3]) -> (f64, f64)| -> Vec<((f64, f64), f64, String)> {
         let mut v = Vec::new();
         for (c, r) in first.obstacles.iter().chain(&last.obstacles) {
-            v.push((view(c), r + danger, "danger zones (start, end)".to_string()));
+            let zone = Sphere::new(*c, *r);
+            v.push((
+                view(c),
+                zone.danger_radius(danger),
+                "danger zones (start, end)".to_string(),
+            ));
         }
         v
     };

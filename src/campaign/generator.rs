@@ -8,13 +8,13 @@
 //! minimum spacing, then the leader's start and goal, then one obstacle at a
 //! time — each stage retrying only its own draw, so a feasible scenario always
 //! comes out, and the same seed always gives the same scenario (the random
-//! stream is [`crate::optim::Rng`] seeded from the scenario seed).
+//! stream is [`crate::rng::Rng`] seeded from the scenario seed).
 
 use crate::config::{
     CurrentConfig, CurrentKind, ObstacleConfig, ObstacleMotion, Role, Scenario, VehicleConfig,
 };
-use crate::optim::{rng_from_seed, Rng};
-use crate::plant::stream_seed;
+use crate::geom::dist;
+use crate::rng::{rng_from_seed, stream_seed, Rng};
 use crate::{Error, Result};
 use rand::RngExt;
 
@@ -123,10 +123,6 @@ const MAX_TRIES: usize = 10_000;
 
 fn uniform(rng: &mut Rng, r: [f64; 2]) -> f64 {
     r[0] + (r[1] - r[0]) * rng.random::<f64>()
-}
-
-fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
 /// Rotate a path-frame offset into the earth frame by the path's yaw (the
@@ -320,7 +316,7 @@ fn obstacle_clear(dists: &Distributions, s: &Scenario, o: &ObstacleConfig) -> Re
     let z = &s.zones;
     for (i, v) in s.vehicles.iter().enumerate() {
         let d = dist(v.position, o.center);
-        let need = o.radius + z.obstacle_warning + dists.start_clearance;
+        let need = o.sphere().warning_radius(z.obstacle_warning) + dists.start_clearance;
         if d < need {
             return Err(Error::config(
                 format!("{}.center", o.name),
@@ -332,7 +328,7 @@ fn obstacle_clear(dists: &Distributions, s: &Scenario, o: &ObstacleConfig) -> Re
     }
     for (i, p) in goal_slots(s).iter().enumerate() {
         let d = dist(*p, o.center);
-        let need = o.radius + z.obstacle_danger + dists.goal_clearance;
+        let need = o.sphere().danger_radius(z.obstacle_danger) + dists.goal_clearance;
         if d < need {
             return Err(Error::config(
                 format!("{}.center", o.name),

@@ -24,7 +24,8 @@
 
 use crate::config::optimizer::OptimizerConfig;
 use crate::optim::benchmarks::Problem;
-use crate::optim::{build, rng_from_seed, Algorithm, Limits, Objective};
+use crate::optim::{build, Algorithm, Limits, Objective};
+use crate::rng::{rng_from_seed, splitmix64};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -197,16 +198,9 @@ impl Objective for Recorder<'_> {
     }
 }
 
-fn splitmix(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
 /// The seed of run `run` on problem `problem` (same for every algorithm and budget).
 pub fn run_seed(base: u64, problem: usize, run: usize) -> u64 {
-    splitmix(splitmix(base ^ (problem as u64) << 32) ^ run as u64)
+    splitmix64(splitmix64(base ^ (problem as u64) << 32) ^ run as u64)
 }
 
 fn step_for(b: Budget) -> u64 {
@@ -877,4 +871,17 @@ fn plot(path: &Path, rows: &[&Row], label: &str) -> crate::Result<()> {
         root.present().map_err(|e| perr(e.to_string()))?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::run_seed;
+
+    /// The run seeds as the bench derived them before its SplitMix64 copy
+    /// gave way to `crate::rng::splitmix64`.
+    #[test]
+    fn run_seed_known_values() {
+        assert_eq!(run_seed(1, 0, 0), 0x5e41_ab08_7439_611e);
+        assert_eq!(run_seed(1, 2, 3), 0xf305_3195_c10d_9acd);
+    }
 }

@@ -23,7 +23,7 @@ use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 
 /// One actuator of the plant's fully actuated REMUS 100 (see
-/// [`crate::plant::actuators`]).
+/// `docs/plant.md`, "Actuators").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ActuatorName {
@@ -44,9 +44,10 @@ pub enum ActuatorName {
 }
 
 impl ActuatorName {
-    /// Index in the plant's actuator vector (`plant::actuators::ACT_*`).
+    /// Index in the plant's actuator vector (the `ACT_*` constants of
+    /// [`super::plant`]).
     pub fn index(self) -> usize {
-        use crate::plant::actuators::*;
+        use super::plant::*;
         match self {
             ActuatorName::Main => ACT_MAIN,
             ActuatorName::LateralBow => ACT_LAT_BOW,

@@ -1,7 +1,8 @@
 //! The scenario file: one TOML document describing the world (vehicles,
 //! obstacles, current, sonar, zones), the plant, the controller and the
 //! optimizer, with every field defaulting to the paper's value (Tables 3–5 and
-//! Section 4.1; SPEC §1–3) and validated on load.
+//! Section 4.1; `docs/plant.md` and `docs/method.md` explain them) and
+//! validated on load.
 //!
 //! Unknown keys are rejected, and every invalid value produces an
 //! [`Error::Config`] naming the field by its dotted path
@@ -24,6 +25,7 @@ pub use plant::PlantConfig;
 pub use validate::Check;
 pub use world::*;
 
+use crate::geom::dist;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -211,7 +213,7 @@ impl Scenario {
             o.validate(&format!("obstacles[{i}]"))?;
             for (j, v) in self.vehicles.iter().enumerate() {
                 let d = dist(v.position, o.center);
-                let danger = o.radius + self.zones.obstacle_danger;
+                let danger = o.sphere().danger_radius(self.zones.obstacle_danger);
                 if d <= danger {
                     return Err(Error::config(
                         format!("vehicles[{j}].position"),
@@ -253,8 +255,4 @@ impl Scenario {
     pub fn control_steps(&self) -> usize {
         (self.simulation.duration / self.simulation.control_period).round() as usize
     }
-}
-
-fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }

@@ -21,7 +21,7 @@
 
 use crate::optim::{
     Algorithm, AmplitudeSchedule, Explosion, FwaParams, GaussianMutation, GwoParams, LevySampler,
-    Limits, LotfwaParams, MlotfwaParams, PsoParams, Selection,
+    Limits, LotfwaParams, MlotfwaParams, PsoParams, Selection, Settings,
 };
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
@@ -294,6 +294,28 @@ impl OptimizerConfig {
             convergence: self.gwo_convergence,
             balance: self.gwo_balance,
         }
+    }
+}
+
+/// The section as the parameters of [`crate::optim::build`].
+impl Settings for OptimizerConfig {
+    fn validate(&self) -> crate::Result<()> {
+        OptimizerConfig::validate(self)
+    }
+    fn mlotfwa_params(&self) -> MlotfwaParams {
+        OptimizerConfig::mlotfwa_params(self)
+    }
+    fn fwa_params(&self) -> FwaParams {
+        OptimizerConfig::fwa_params(self)
+    }
+    fn lotfwa_params(&self) -> LotfwaParams {
+        OptimizerConfig::lotfwa_params(self)
+    }
+    fn pso_params(&self) -> PsoParams {
+        OptimizerConfig::pso_params(self)
+    }
+    fn gwo_params(&self) -> GwoParams {
+        OptimizerConfig::gwo_params(self)
     }
 }
 

@@ -2,11 +2,31 @@
 //! variant (saturation and first-order lags), their geometry and the settings
 //! of the inner loop that turns acceleration commands into actuator commands.
 //! The hydrodynamic coefficients themselves are fixed (one cited set, see
-//! [`crate::plant::model`]); only the actuator side is configurable.
+//! `docs/plant.md`, "Vehicle model"); only the actuator side is
+//! configurable. The actuators' indices in the plant's actuator vector
+//! (`ACT_*`, see `docs/plant.md`, "Actuators") are defined here, below the
+//! plant, so that the configuration can name them.
 
 use super::validate::Check;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
+
+/// Number of actuators.
+pub const N_ACT: usize = 7;
+/// Main thruster force, N.
+pub const ACT_MAIN: usize = 0;
+/// Bow lateral tunnel thruster force (+ toward port), N.
+pub const ACT_LAT_BOW: usize = 1;
+/// Stern lateral tunnel thruster force (+ toward port), N.
+pub const ACT_LAT_STERN: usize = 2;
+/// Bow vertical tunnel thruster force (+ up), N.
+pub const ACT_VERT_BOW: usize = 3;
+/// Stern vertical tunnel thruster force (+ up), N.
+pub const ACT_VERT_STERN: usize = 4;
+/// Horizontal rudder (stern plane, pitch) angle, rad (+ raises the nose).
+pub const ACT_RUDDER_H: usize = 5;
+/// Vertical rudder (yaw) angle, rad (+ turns the bow to port).
+pub const ACT_RUDDER_V: usize = 6;
 
 /// Plant settings: actuator saturation, lags, geometry and inner loop.
 ///

@@ -3,6 +3,7 @@
 //! and zones (Section 2).
 
 use super::validate::{range, range_with_zero, vec3, Check};
+use crate::geom::Sphere;
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 
@@ -415,6 +416,12 @@ impl ObstacleConfig {
         }
     }
 
+    /// The obstacle's body at its initial centre (for its danger and warning
+    /// radii).
+    pub fn sphere(&self) -> Sphere {
+        Sphere::new(self.center, self.radius)
+    }
+
     /// Check the values.
     ///
     /// # Errors
@@ -485,7 +492,8 @@ pub enum CurrentKind {
     GaussMarkov,
 }
 
-/// The horizontal ocean current (unknown to the controller; SPEC §1).
+/// The horizontal ocean current (unknown to the controller; `docs/plant.md`,
+/// "Current").
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CurrentConfig {

@@ -28,6 +28,7 @@ use super::tracker::{Observation, Tracker};
 use super::window::adaptive_window;
 use crate::config::control::{WindowMode, MAX_WINDOW};
 use crate::config::{ControlConfig, Role, Scenario, ZonesConfig};
+use crate::geom::{dist, Sphere};
 use crate::optim::{Bounds, Limits, Optimizer, Rng};
 use crate::{Error, Result};
 use std::time::{Duration, Instant};
@@ -780,11 +781,11 @@ impl Agent {
                 self.s_ref = s_step.min(s_now + cfg.max_reference_lead);
                 self.detour_obstacles.clear();
                 for tr in self.tracker.tracks() {
+                    let zone = Sphere::new(tr.predict(t), tr.radius);
                     self.detour_obstacles.push(DetourObstacle {
                         track: tr.id,
-                        center: tr.predict(t),
-                        clear: tr.radius
-                            + self.zones.obstacle_danger
+                        center: zone.center,
+                        clear: zone.danger_radius(self.zones.obstacle_danger)
                             + cfg.obstacle_margin
                             + cfg.detour_clearance
                             + if cfg.track_reachable_set {
@@ -1071,10 +1072,6 @@ impl Agent {
         self.last = Some(rep);
         Ok(rep)
     }
-}
-
-fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
 // Read-only views for fault detection (`super::fault`).

@@ -16,6 +16,7 @@ use super::formation::Formation;
 use super::model::{Model, VehicleState};
 use super::tracker::Observation;
 use crate::config::{Scenario, SonarConfig, SonarDetection};
+use crate::geom::dist;
 use crate::metrics::{MetricsAccumulator, Summary};
 use crate::{Error, Result};
 
@@ -507,8 +508,4 @@ pub fn build_formation(scenario: &Scenario, seed: u64) -> Result<Formation> {
     let limits = cfg.limits();
     let mut make = |b: &crate::optim::Bounds| crate::optim::build(cfg.algorithm, b.clone(), &cfg);
     Formation::from_scenario(scenario, &mut make, limits, seed)
-}
-
-fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }

@@ -1,5 +1,5 @@
-//! The DMPC cost of one vehicle over its window (paper Eqs. 13–18, SPEC §4)
-//! and the hard danger-zone constraint.
+//! The DMPC cost of one vehicle over its window (paper Eqs. 13–18;
+//! `docs/method.md` §3) and the hard danger-zone constraint.
 //!
 //! ```text
 //! J = λ1 J1 + λ2 J2 + λ3 J3 + λ4 J4 + λ5 J5  (+ safety layer)
@@ -11,8 +11,9 @@
 //! J5 = Σ_j ‖u_c(k+j−1)‖²_R                                  energy
 //! ```
 //!
-//! The paper's weights cannot keep a vehicle out of a danger zone (SPEC §4),
-//! so a safety layer is added:
+//! The paper's weights cannot keep a vehicle out of a danger zone
+//! (`docs/method.md` §3, "Hard danger-zone constraint"), so a safety layer
+//! is added:
 //!
 //! * every predicted point must stay outside each obstacle's danger zone grown
 //!   by a static margin, the track's age inflation and a braking reserve
@@ -32,9 +33,10 @@
 //! with the largest possible braking reserve) costs no square root. The
 //! results are the same bits as the plain formulas.
 
-use super::model::{wrap_angle, Model, VehicleState};
+use super::model::{Model, VehicleState};
 use crate::config::control::MAX_WINDOW;
 use crate::config::{ControlConfig, ZonesConfig};
+use crate::geom::{dist, wrap_angle, Sphere};
 
 /// An obstacle as the cost sees it (from this vehicle's track).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -258,8 +260,7 @@ impl Problem {
             let reach = vw.max(vd + n.margin + brake + vb);
             (0..p).any(|j| {
                 let q = &n.positions[j];
-                let d = ((q[0] - y0[0]).powi(2) + (q[1] - y0[1]).powi(2) + (q[2] - y0[2]).powi(2))
-                    .sqrt();
+                let d = dist(*q, y0);
                 // a metre of slack covers every rounding of the bound
                 d - vmax * dt * (j + 1) as f64 <= reach + 1.0
             })
@@ -332,18 +333,19 @@ impl Problem {
                 ];
                 let dx = [c[0] - y[0], c[1] - y[1], c[2] - y[2]];
                 let d2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-                t.j3 += kappa(d2, o.radius + od, o.radius + ow, [g1, g2, eps]);
+                let zone = Sphere::new(c, o.radius);
+                let danger = zone.danger_radius(od);
+                t.j3 += kappa(d2, danger, zone.warning_radius(ow), [g1, g2, eps]);
                 // beyond `reach` neither the constraint nor the band can
                 // count (the closing speed is at most |rate − v|), and no
                 // square root is needed
-                let reach =
-                    o.radius + od + o.margin + closing_bound2(&rate, o.velocity) * inv2a + ob;
+                let reach = danger + o.margin + closing_bound2(&rate, o.velocity) * inv2a + ob;
                 if certainly_beyond(d2, reach) {
                     continue;
                 }
                 let d = d2.sqrt();
                 let brake = braking_reserve(&rate, o.velocity, dx, d, inv2a);
-                let clearance = d - (o.radius + od + o.margin + brake);
+                let clearance = d - (danger + o.margin + brake);
                 if clearance < 0.0 {
                     t.violation -= clearance;
                 }

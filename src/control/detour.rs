@@ -2,7 +2,8 @@
 //!
 //! The paper's leader tracks the straight line to the goal (Section 5.1), and
 //! its avoidance terms (J3) are too weak with its weights to bend the path
-//! (SPEC §4). With a short window, a reference running straight through an
+//! (`docs/method.md` §3–4).
+//! With a short window, a reference running straight through an
 //! obstacle leaves the leader stalled at the front of the danger zone. So the
 //! leader's reference is displaced around every tracked obstacle whose grown
 //! danger zone (R_l + R_danger + margin + `detour_clearance`) crosses the

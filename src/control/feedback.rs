@@ -1,5 +1,6 @@
-//! Feedback compensation (paper Eqs. 10–12, SPEC §5): the model's one-step
-//! prediction error corrects every predicted output of the next window,
+//! Feedback compensation (paper Eqs. 10–12; `docs/method.md` §2): the model's
+//! one-step prediction error corrects every predicted output of the next
+//! window,
 //!
 //! ```text
 //! e(k) = y(k) − y_m(k|k−1),   ė(k) = (e(k) − e(k−1)) / T,   s = k1 e + k2 ė

@@ -23,17 +23,20 @@ use super::model::VehicleState;
 use super::tracker::Observation;
 use crate::config::Scenario;
 use crate::optim::Limits;
+use crate::rng::{splitmix64, GOLDEN_GAMMA};
 use crate::{Error, Result};
 
-/// The seed of agent `index`'s random stream, derived from the master seed
-/// (SplitMix64 of the pair, so streams do not overlap in practice).
+/// The seed of agent `index`'s random stream, derived from the master seed:
+/// output `index + 1` of a SplitMix64 generator started at
+/// `master + 0xD1B5_4A32_D192_ED03`, i.e.
+/// [`splitmix64`]`(master + 0xD1B5_4A32_D192_ED03 + index·γ)` (so streams do
+/// not overlap in practice).
 pub fn agent_seed(master: u64, index: usize) -> u64 {
-    let mut z = master
-        .wrapping_add(0x9E37_79B9_7F4A_7C15u64.wrapping_mul(index as u64 + 1))
-        .wrapping_add(0xD1B5_4A32_D192_ED03);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
+    splitmix64(
+        master
+            .wrapping_add(GOLDEN_GAMMA.wrapping_mul(index as u64))
+            .wrapping_add(0xD1B5_4A32_D192_ED03),
+    )
 }
 
 /// N agents and the broadcasts between them.
@@ -418,5 +421,25 @@ impl Formation {
     /// The report of agent `i`'s last successful solve.
     pub fn report(&self, i: usize) -> Option<&StepReport> {
         self.reports.get(i).and_then(|r| r.as_ref())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::agent_seed;
+
+    /// The seeds as the formation derived them before the SplitMix64 hash
+    /// moved to `crate::rng`.
+    #[test]
+    fn agent_seed_known_values() {
+        let want = [
+            ((1, 0), 0x6078_bf18_0ff8_632f),
+            ((1, 1), 0xd11f_5a75_f721_5b2a),
+            ((5, 3), 0x284c_e09a_6b12_ce88),
+            ((0, 0), 0x2d0f_28c7_e7e7_86b2),
+        ];
+        for ((m, i), w) in want {
+            assert_eq!(agent_seed(m, i), w, "agent_seed({m}, {i})");
+        }
     }
 }

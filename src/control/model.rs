@@ -1,6 +1,6 @@
-//! The controller's prediction model (paper Eqs. 7–9, SPEC §2): a saturated
-//! velocity integrator driven by the body-acceleration command, followed by
-//! the 5-DOF kinematics,
+//! The controller's prediction model (paper Eqs. 7–9; `docs/method.md` §1): a
+//! saturated velocity integrator driven by the body-acceleration command,
+//! followed by the 5-DOF kinematics,
 //!
 //! ```text
 //! ν(k+1) = sat(ν(k) + T u_c(k))
@@ -100,17 +100,5 @@ impl Model {
     }
 }
 
-/// Wrap an angle to (−π, π].
-#[inline]
-pub fn wrap_angle(a: f64) -> f64 {
-    use std::f64::consts::PI;
-    if a > -PI && a <= PI {
-        return a;
-    }
-    let w = (a + PI).rem_euclid(2.0 * PI) - PI;
-    if w <= -PI {
-        w + 2.0 * PI
-    } else {
-        w
-    }
-}
+/// Wrap an angle to (−π, π] (defined in [`crate::geom`]).
+pub use crate::geom::wrap_angle;

@@ -1,14 +1,14 @@
-//! Obstacle tracks of one vehicle (SPEC §3): each vehicle knows only what its
-//! own sonar saw. Contacts carry no identity; they are associated with the
-//! nearest predicted track inside a gate, and each track's velocity is
-//! estimated by the least-squares slope of its recent contacts (an α-β
-//! filter, constant-velocity model, until they span enough time). Tracks out
-//! of view
-//! are predicted forward, their danger zone grows with the time since they
-//! were last seen (the obstacle may have manoeuvred), and they are dropped
-//! after a timeout.
+//! Obstacle tracks of one vehicle (`docs/method.md` §7): each vehicle knows
+//! only what its own sonar saw. Contacts carry no identity; they are
+//! associated with the nearest predicted track inside a gate, and each
+//! track's velocity is estimated by the least-squares slope of its recent
+//! contacts (an α-β filter, constant-velocity model, until they span enough
+//! time). Tracks out of view are predicted forward, their danger zone grows
+//! with the time since they were last seen (the obstacle may have
+//! manoeuvred), and they are dropped after a timeout.
 
 use crate::config::ControlConfig;
+use crate::geom::dist;
 
 /// One sonar contact as the controller sees it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -402,10 +402,6 @@ impl Tracker {
         tr.uncertainty = nu;
         tr.uncertainty_time = t;
     }
-}
-
-fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
 fn norm(a: [f64; 3]) -> f64 {

@@ -1,4 +1,4 @@
-//! The adaptive prediction window (paper Eq. 30, SPEC §6).
+//! The adaptive prediction window (paper Eq. 30; `docs/method.md` §5).
 //!
 //! The extracted text reads P = Σ_{i∈D_w} max(d_i, R_danger)/R_warning + 1,
 //! which would lengthen the window as obstacles move *away*. We use the

@@ -27,6 +27,7 @@ use crate::fmi2::{
     decode_state, encode_state, Experiment, Fmi2Model, FmiError, InstanceContext, ModelInfo,
     VariableTable,
 };
+use crate::geom::dist;
 use crate::metrics::{MetricsAccumulator, Summary};
 use crate::plant::{Contact, Ocean, VehicleState};
 use serde::{Deserialize, Serialize};
@@ -157,9 +158,7 @@ impl AuvFormationPlant {
         let l = self.scenario.leader_index();
         self.vehicle(l).is_some_and(|v| {
             let g = self.scenario.goal.position;
-            let d =
-                ((v.eta[0] - g[0]).powi(2) + (v.eta[1] - g[1]).powi(2) + (v.eta[2] - g[2]).powi(2))
-                    .sqrt();
+            let d = dist([v.eta[0], v.eta[1], v.eta[2]], g);
             d <= self.scenario.goal.tolerance
         })
     }

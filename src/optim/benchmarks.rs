@@ -125,8 +125,8 @@ impl Function {
 
     /// The shift point `o` of the shifted form in dimension `dim`.
     pub fn shift(self, dim: usize) -> Vec<f64> {
-        use rand::{RngExt, SeedableRng};
-        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(SHIFT_SEED + self.index());
+        use rand::RngExt;
+        let mut rng = crate::rng::rng_from_seed(SHIFT_SEED + self.index());
         let r = self.range();
         (0..dim)
             .map(|_| -r + (0.1 + 0.8 * rng.random::<f64>()) * 2.0 * r)

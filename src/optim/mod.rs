@@ -17,8 +17,10 @@
 //! (`+inf`): such a candidate is never selected over a finite one, and a solve
 //! always terminates by its limits.
 //!
-//! [`build`] turns an [`Algorithm`] and the scenario's `[optimizer]` section
-//! ([`crate::config::optimizer::OptimizerConfig`]) into a boxed optimizer.
+//! [`build`] turns an [`Algorithm`] and its parameters — any [`Settings`],
+//! which the scenario's `[optimizer]` section implements — into a boxed
+//! optimizer; this module imports nothing of the configuration (only
+//! [`crate::rng`] and the crate's error type).
 //! `docs/optimizers.md` documents every algorithm, the choices made where the
 //! sources are unclear, and the measured benchmark figures.
 //!
@@ -119,16 +121,38 @@ impl FromStr for Algorithm {
     }
 }
 
-/// Build `algorithm` for `bounds` with the parameters of `settings` (its
-/// `algorithm` field is ignored here; pass `settings.algorithm` to follow it).
-/// All workspace is allocated here; [`Optimizer::solve`] then allocates nothing.
+/// The parameters [`build`] reads: a validation and one parameter set per
+/// algorithm. The scenario file's `[optimizer]` section implements it (with
+/// the paper's Section 4.1 values as defaults, see `docs/optimizers.md`).
+pub trait Settings {
+    /// Check every parameter before an optimizer is built.
+    ///
+    /// # Errors
+    /// [`crate::Error::Config`] naming the first invalid parameter.
+    fn validate(&self) -> crate::Result<()>;
+    /// The parameters of [`Mlotfwa`].
+    fn mlotfwa_params(&self) -> MlotfwaParams;
+    /// The parameters of [`Fwa`].
+    fn fwa_params(&self) -> FwaParams;
+    /// The parameters of [`Lotfwa`].
+    fn lotfwa_params(&self) -> LotfwaParams;
+    /// The parameters of [`Pso`].
+    fn pso_params(&self) -> PsoParams;
+    /// The parameters of [`Gwo`].
+    fn gwo_params(&self) -> GwoParams;
+}
+
+/// Build `algorithm` for `bounds` with the parameters of `settings` (an
+/// algorithm chosen in `settings` is ignored here; pass it as `algorithm` to
+/// follow it). All workspace is allocated here; [`Optimizer::solve`] then
+/// allocates nothing.
 ///
 /// # Errors
 /// [`crate::Error::Config`] when `settings` does not validate.
-pub fn build(
+pub fn build<S: Settings + ?Sized>(
     algorithm: Algorithm,
     bounds: Bounds,
-    settings: &crate::config::optimizer::OptimizerConfig,
+    settings: &S,
 ) -> crate::Result<Box<dyn Optimizer>> {
     settings.validate()?;
     Ok(match algorithm {
@@ -140,15 +164,9 @@ pub fn build(
     })
 }
 
-/// The random number generator every optimizer draws from: seeded by the
-/// caller, fast, serializable (so an FMU can save and restore it).
-pub type Rng = rand_xoshiro::Xoshiro256PlusPlus;
-
-/// Build an [`Rng`] from a 64-bit seed (the same seed gives the same stream).
-pub fn rng_from_seed(seed: u64) -> Rng {
-    use rand::SeedableRng;
-    Rng::seed_from_u64(seed)
-}
+/// The generator every optimizer draws from, and its seeding (defined in
+/// [`crate::rng`]; re-exported here for the optimizers' callers).
+pub use crate::rng::{rng_from_seed, Rng};
 
 /// A cost function over R^d to be minimized.
 ///

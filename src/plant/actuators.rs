@@ -36,22 +36,12 @@ use super::model::{RHO, RUDDER_AREA, RUDDER_LIFT, STERN_PLANE_AREA, STERN_PLANE_
 use crate::config::PlantConfig;
 use serde::{Deserialize, Serialize};
 
-/// Number of actuators.
-pub const N_ACT: usize = 7;
-/// Main thruster force, N.
-pub const ACT_MAIN: usize = 0;
-/// Bow lateral tunnel thruster force (+ toward port), N.
-pub const ACT_LAT_BOW: usize = 1;
-/// Stern lateral tunnel thruster force (+ toward port), N.
-pub const ACT_LAT_STERN: usize = 2;
-/// Bow vertical tunnel thruster force (+ up), N.
-pub const ACT_VERT_BOW: usize = 3;
-/// Stern vertical tunnel thruster force (+ up), N.
-pub const ACT_VERT_STERN: usize = 4;
-/// Horizontal rudder (stern plane, pitch) angle, rad (+ raises the nose).
-pub const ACT_RUDDER_H: usize = 5;
-/// Vertical rudder (yaw) angle, rad (+ turns the bow to port).
-pub const ACT_RUDDER_V: usize = 6;
+/// The actuator indices (defined with the `[plant]` section, whose
+/// settings and faults name the actuators).
+pub use crate::config::plant::{
+    ACT_LAT_BOW, ACT_LAT_STERN, ACT_MAIN, ACT_RUDDER_H, ACT_RUDDER_V, ACT_VERT_BOW, ACT_VERT_STERN,
+    N_ACT,
+};
 
 /// Saturation limits, time constants and geometry of the actuator set,
 /// derived from a [`PlantConfig`].

@@ -1,6 +1,7 @@
-//! The ocean current, unknown to the controller (SPEC §1): none, constant,
-//! or a bounded first-order Gauss–Markov process in speed V_c and direction
-//! β_c (the direction the water flows toward, from +x toward +y):
+//! The ocean current, unknown to the controller (`docs/plant.md`, "Current"):
+//! none, constant, or a bounded first-order Gauss–Markov process in speed V_c
+//! and direction β_c (the direction the water flows toward, from +x toward
+//! +y):
 //!
 //! ```text
 //! V̇_c = −μ (V_c − V̄) + w_V,    β̇_c = −μ (β_c − β̄) + w_β
@@ -26,7 +27,7 @@
 //!   (current 0–0.3 m/s at 45°; 0.3–0.6 m/s, ≤ 0.1 m/s², ≤ 5°/s).
 
 use crate::config::{CurrentConfig, CurrentKind};
-use crate::optim::Rng;
+use crate::rng::Rng;
 use rand::RngExt;
 use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};

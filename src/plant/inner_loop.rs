@@ -1,8 +1,8 @@
-//! The inner loop (SPEC §2): turns the controller's body-acceleration command
-//! u_c = (u̇, v̇, ẇ, q̇, ṙ) (Eqs. 8–9) into actuator commands by inverse
-//! dynamics on the **nominal** model — the rigid body of
-//! [`super::model`] in calm water (ν_r = ν: the current is unknown) and
-//! without actuator lags — followed by the control allocation of
+//! The inner loop (`docs/plant.md`, "Inner loop"): turns the controller's
+//! body-acceleration command u_c = (u̇, v̇, ẇ, q̇, ṙ) (Eqs. 8–9) into
+//! actuator commands by inverse dynamics on the **nominal** model — the rigid
+//! body of [`super::model`] in calm water (ν_r = ν: the current is unknown)
+//! and without actuator lags — followed by the control allocation of
 //! [`ActuatorSet::allocate`] and saturation:
 //!
 //! ```text
@@ -16,12 +16,12 @@
 //! without it the surge acceleration at 0.2 m/s² falls 10 % short).
 //!
 //! Disturbance observer (`plant.disturbance_observer_time_constant` T_d,
-//! default 0.2 s; 0 switches it off). With M ν̇ = τ − P_nom(ν) + d, d the force the
-//! nominal model misses, the estimate d̂ = z + Mν/T_d follows
-//! d̂̇ = (Mν̇ − τ̂ + P_nom(ν) − d̂)/T_d without differentiating ν:
-//! ż = −(z + Mν/T_d)/T_d − (τ̂ − P_nom(ν))/T_d, where τ̂ is the actuators'
-//! force computed from their measured state with the nominal (calm-water)
-//! fin model; the demand becomes τ_d − d̂. It knows nothing of the current.
+//! default 0.2 s; 0 switches it off). With M ν̇ = τ − P_nom(ν) + d, d the
+//! force the nominal model misses, the estimate d̂ = z + Mν/T_d follows d̂̇ =
+//! (Mν̇ − τ̂ + P_nom(ν) − d̂)/T_d without differentiating ν: ż = −(z +
+//! Mν/T_d)/T_d − (τ̂ − P_nom(ν))/T_d, where τ̂ is the actuators' force
+//! computed from their measured state with the nominal (calm-water) fin
+//! model; the demand becomes τ_d − d̂. It knows nothing of the current.
 //! Without it, cancelling the nominal damping in a current over-cancels the
 //! true (relative-velocity) damping: the sway velocity along the current and
 //! the yaw rate become unstable (growth rates of 0.5/s in the paper's default

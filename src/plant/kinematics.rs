@@ -1,6 +1,7 @@
-//! Kinematics of the 5-DOF vehicle (paper Eq. 7, SPEC §2), written for the
-//! project's **z-up** earth frame. The same function is the kinematic part of
-//! the controller's prediction model (Eqs. 8–9).
+//! Kinematics of the 5-DOF vehicle (paper Eq. 7; `docs/plant.md`, "Frames and
+//! sign conventions"), written for the project's **z-up** earth frame. The
+//! same function is the kinematic part of the controller's prediction model
+//! (Eqs. 8–9).
 //!
 //! ## Frames and signs
 //! * Earth frame: x, y horizontal, **z up** (depth is negative), right-handed.

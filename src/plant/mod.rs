@@ -1,8 +1,8 @@
-//! The plant side of the world (SPEC §1–3): N fully actuated 5-DOF REMUS 100
-//! vehicles (paper Eq. 5 with a cited parameter set, Eq. 7 kinematics), their
-//! actuators and inner loops, the ocean current unknown to the controller,
-//! moving spherical obstacles (Table 4) and each vehicle's forward sonar
-//! (Eq. 6), integrated together by [`Ocean`].
+//! The plant side of the world (`docs/plant.md`): N fully actuated 5-DOF
+//! REMUS 100 vehicles (paper Eq. 5 with a cited parameter set, Eq. 7
+//! kinematics), their actuators and inner loops, the ocean current unknown to
+//! the controller, moving spherical obstacles (Table 4) and each vehicle's
+//! forward sonar (Eq. 6), integrated together by [`Ocean`].
 //!
 //! * [`kinematics`] — η̇ = J(η)ν in the z-up frame (shared with the controller);
 //! * [`model`] — M ν̇ + C ν + D ν + g = τ, the REMUS 100 coefficients;
@@ -64,7 +64,7 @@ pub use obstacles::{Obstacle, ObstacleState};
 pub use sonar::{Contact, Sonar};
 
 use crate::config::Scenario;
-use crate::optim::rng_from_seed;
+use crate::rng::{rng_from_seed, splitmix64, GOLDEN_GAMMA};
 use crate::{Error, Result};
 use serde::{Deserialize, Serialize};
 
@@ -147,17 +147,8 @@ pub const STREAM_CURRENT: u64 = 1;
 pub const STREAM_OBSTACLE_BASE: u64 = 1 << 32;
 
 /// The seed of an independent random stream derived from the master seed
-/// (SplitMix64 mixing of seed and stream index).
-pub fn stream_seed(seed: u64, stream: u64) -> u64 {
-    splitmix(seed ^ splitmix(stream.wrapping_add(0x005E_ED0F_0CEA)))
-}
-
-fn splitmix(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
+/// (SplitMix64 mixing of seed and stream index; defined in [`crate::rng`]).
+pub use crate::rng::stream_seed;
 
 const SNAP: f64 = 1e-9;
 
@@ -438,8 +429,9 @@ impl Ocean {
     /// `k` (a hash of the seed, the vehicle, the obstacle and the time step,
     /// so the same scan always gives the same answer).
     fn dropped(&self, i: usize, k: usize, p: f64) -> bool {
-        let scan = self.n.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ self.frac.to_bits();
-        let z = splitmix(self.faults.dropout_seed ^ splitmix(scan ^ ((i as u64) << 32 | k as u64)));
+        let scan = self.n.wrapping_mul(GOLDEN_GAMMA) ^ self.frac.to_bits();
+        let z =
+            splitmix64(self.faults.dropout_seed ^ splitmix64(scan ^ ((i as u64) << 32 | k as u64)));
         // 53 random bits → [0, 1)
         ((z >> 11) as f64) * (1.0 / (1u64 << 53) as f64) < p
     }

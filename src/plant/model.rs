@@ -1,4 +1,5 @@
-//! The 5-DOF rigid-body model of the REMUS 100 (paper Eq. 5, SPEC §2):
+//! The 5-DOF rigid-body model of the REMUS 100 (paper Eq. 5; `docs/plant.md`,
+//! "Vehicle model"):
 //!
 //! ```text
 //! M_RB ν̇ + C_RB(ν) ν + M_A ν̇_r + C_A(ν_r) ν_r + D(ν_r) ν_r + g(η) = τ,

@@ -1,6 +1,7 @@
-//! Moving spherical obstacles (paper Table 4, SPEC §1): static, constant
-//! velocity, or a bounded random walk of the velocity (the paper's
-//! "irregular" motion, horizontal speed ≤ 0.3 m/s, vertical ≤ 0.03 m/s).
+//! Moving spherical obstacles (paper Table 4; `docs/plant.md`, "Obstacles"):
+//! static, constant velocity, or a bounded random walk of the velocity (the
+//! paper's "irregular" motion, horizontal speed ≤ 0.3 m/s, vertical ≤ 0.03
+//! m/s).
 //!
 //! Random walk, sampled on the plant grid t₀ + n·h: per node each horizontal
 //! velocity component changes by σ√h·N(0,1) and the vertical one by
@@ -25,7 +26,7 @@
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698, Table 4 and §4.1.
 
 use crate::config::{ObstacleConfig, ObstacleMotion};
-use crate::optim::Rng;
+use crate::rng::Rng;
 use rand::RngExt;
 use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};

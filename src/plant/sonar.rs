@@ -1,4 +1,5 @@
-//! The forward-looking sonar of each vehicle (paper Eq. 6, SPEC §3).
+//! The forward-looking sonar of each vehicle (paper Eq. 6; `docs/plant.md`,
+//! "Sonar").
 //!
 //! Geometry. With (x_m, y_m, z_m) the target relative to the vehicle in its
 //! **heading frame** (x along the heading ψ in the horizontal plane, y to the
