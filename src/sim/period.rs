@@ -71,12 +71,7 @@ pub fn substeps(interval: f64, plant_step: f64) -> Result<(usize, f64)> {
 /// Whether the leader of `scenario` at `position` is within the goal
 /// tolerance.
 pub fn at_goal(scenario: &Scenario, position: [f64; 3]) -> bool {
-    let g = scenario.goal.position;
-    let d = ((position[0] - g[0]).powi(2)
-        + (position[1] - g[1]).powi(2)
-        + (position[2] - g[2]).powi(2))
-    .sqrt();
-    d <= scenario.goal.tolerance
+    crate::geom::dist(position, scenario.goal.position) <= scenario.goal.tolerance
 }
 
 /// Counts the leader's consecutive steps at the goal: the run may end once

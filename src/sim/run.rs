@@ -18,6 +18,7 @@ use crate::config::Scenario;
 use crate::control::fault::Faults;
 use crate::control::model::VehicleState;
 use crate::control::Formation;
+use crate::geom::dist;
 use crate::metrics::{MetricsAccumulator, Summary};
 use crate::{Error, Result};
 use std::borrow::BorrowMut;
@@ -389,8 +390,4 @@ pub fn simulate(
         ..RunOptions::default()
     };
     run_controller(scenario, &mut world, &mut control, &options, progress)
-}
-
-fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
