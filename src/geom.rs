@@ -1,10 +1,11 @@
 //! The crate's small geometry: the Euclidean distance of two points
-//! ([`dist`], used for the paper's obstacle distances d_i of Eqs. 16 and 30
-//! and the inter-vehicle distances of Eq. 17), the angle wrap of the
-//! attitude errors (Eq. 18, and the heading metric GS of Section 5.3,
-//! [`wrap_angle`]), and a spherical zone ([`Sphere`]: an obstacle of radius
-//! R_l with its danger and warning zones R_l + R_danger and R_l + R_warning,
-//! paper Table 3; `docs/method.md` §3 grows them by margins).
+//! ([`dist`], used for the obstacle and inter-vehicle distances of the
+//! avoidance cost J3, Eq. 16, and the window's d_i, Eq. 30), the angle wrap
+//! of the attitude errors (J4, Eq. 17, and the heading metric GS of Section
+//! 5.3, [`wrap_angle`]), and a spherical zone ([`Sphere`]: an obstacle of
+//! radius R_l with its danger and warning zones R_l + R_danger and
+//! R_l + R_warning, the paper's Sections 2 and 5.1; `docs/method.md` §3 grows
+//! them by margins).
 //!
 //! Points are `[f64; 3]` (earth frame, z up) throughout the crate; nalgebra's
 //! [`Point3`] converts to and from them (`Point3::from(a)`, `p.into()`). The
