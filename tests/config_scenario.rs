@@ -62,6 +62,32 @@ fn unknown_key_is_rejected_by_name() {
 }
 
 #[test]
+fn removed_keys_are_rejected_by_name() {
+    // Keys whose only other values were retired: a file that still sets one
+    // is refused with an error naming the key and where it stands.
+    for (section, key, value) in [
+        ("controller", "detour_planner", "\"lattice\""),
+        ("controller", "heading_along_motion", "true"),
+        ("controller", "track_reachable_set", "true"),
+        ("optimizer", "amplitude_schedule", "\"success\""),
+        ("optimizer", "gaussian_mutation", "\"scale\""),
+        ("optimizer", "levy_sampler", "\"ziggurat\""),
+    ] {
+        let text = format!("{}\n[{section}]\n{key} = {value}\n", paper_text());
+        match Scenario::from_toml_str(&text).unwrap_err() {
+            Error::Parse { message, .. } => {
+                assert!(
+                    message.contains(&format!("unknown field `{key}`")),
+                    "{message}"
+                );
+                assert!(message.contains(&format!("{key} = {value}")), "{message}");
+            }
+            other => panic!("expected a parse error for {key}, got {other}"),
+        }
+    }
+}
+
+#[test]
 fn nan_is_rejected() {
     let (f, r) = config_field(edited("radius = 15.0", "radius = nan"));
     assert_eq!(f, "obstacles[0].radius");

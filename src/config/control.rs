@@ -22,19 +22,6 @@ pub enum WindowMode {
     Fixed,
 }
 
-/// How the leader's reference is displaced round the known obstacles.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum DetourMode {
-    /// Per obstacle crossing the line, the cheapest of four ways round
-    /// (down, up, right, left), blended over `detour_ramp`.
-    Ways,
-    /// A shortest displacement profile through the free space of all known
-    /// zones at once: dynamic programming over a lattice of lateral and
-    /// vertical offsets at stations along the line (`docs/method.md` §4).
-    Lattice,
-}
-
 /// How the adaptive window's real value (Eq. 30) becomes an integer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -96,30 +83,28 @@ pub struct ControlConfig {
     /// Extra clearance of the leader's reference detour around an obstacle's
     /// (grown) danger zone, m.
     pub detour_clearance: f64,
-    /// Length over which a detour is blended in and out, m.
+    /// Length over which the detour planner shrinks the formation's extent
+    /// to the leader's point before the goal, m (`docs/method.md`,
+    /// "Planning through the free space").
     pub detour_ramp: f64,
-    /// Cost per metre of a lateral way round an obstacle when the leader's
-    /// reference detour is chosen (compared with `detour_vertical_cost`).
+    /// Cost per metre of lateral displacement of the leader's reference
+    /// (compared with `detour_vertical_cost`).
     pub detour_lateral_cost: f64,
-    /// Cost per metre of a vertical way round. The forward sonar's vertical
+    /// Cost per metre of vertical displacement. The forward sonar's vertical
     /// aperture is narrow and does not pitch with the hull, so a steep climb
     /// or dive moves where no vehicle looks.
     pub detour_vertical_cost: f64,
-    /// Grow each way round by the formation's extent on the obstacle's side
-    /// (from the followers' offsets), so the whole formation clears the zone,
+    /// Plan the detour for the formation's extent about the leader (from
+    /// the followers' offsets), so the whole formation clears the zones,
     /// not only the leader.
     pub detour_footprint: bool,
-    /// The detour planner: `"ways"` or `"lattice"`.
-    pub detour_planner: DetourMode,
     /// The leader's yaw reference follows the horizontal direction of its
-    /// reference velocity (look where you go) instead of the straight line
-    /// to the goal; followers copy the leader's broadcast attitude.
-    pub heading_along_motion: bool,
-    /// With `heading_along_motion`, the leader's yaw reference points from
-    /// each reference point to the reference this far ahead along the
-    /// line, m (0: the direction of the reference velocity itself). The
-    /// planned displacement is piecewise linear, and its corners and small
-    /// re-planning wiggles would otherwise turn the hull.
+    /// reference (look where you go), pointing from each reference point to
+    /// the reference this far ahead along the line, m (0: the direction of
+    /// the reference velocity itself); followers copy the leader's
+    /// broadcast attitude. The planned displacement is piecewise linear,
+    /// and its corners and small re-planning wiggles would otherwise turn
+    /// the hull.
     pub heading_lookahead: f64,
     /// Within this remaining path length of the goal the leader sweeps its
     /// heading about its direction of motion (and, holding at the goal, all
@@ -190,13 +175,12 @@ pub struct ControlConfig {
     /// A track's uncertainty radius (added to its danger zone) grows at this
     /// speed while it is not seen, m/s: the paper's obstacles move at up to
     /// 0.3 m/s, so 0.3 bounds how far one can be from its last estimate.
-    pub track_inflation_rate: f64,
-    /// Cap on that growth, m.
-    pub track_inflation_max: f64,
     /// Tracks are reachable sets: a track not seen where the sonar looked is
     /// moved and shrunk to what the sonar did not cover (negative
     /// information), and the leader's detours clear the grown zone too.
-    pub track_reachable_set: bool,
+    pub track_inflation_rate: f64,
+    /// Cap on that growth, m.
+    pub track_inflation_max: f64,
     /// Every vehicle passes the contacts its sonar returned this period to
     /// the others with its broadcast, and each adds its neighbours' contacts
     /// of the same instant to its own tracks (positive information only; the
@@ -261,8 +245,6 @@ impl Default for ControlConfig {
             detour_lateral_cost: 1.0,
             detour_vertical_cost: 4.0,
             detour_footprint: true,
-            detour_planner: DetourMode::Lattice,
-            heading_along_motion: true,
             heading_lookahead: 40.0,
             scan_distance: 100.0,
             scan_departure_distance: 80.0,
@@ -284,7 +266,6 @@ impl Default for ControlConfig {
             saturation_weight: 100.0,
             track_inflation_rate: 0.3,
             track_inflation_max: 15.0,
-            track_reachable_set: true,
             share_contacts: true,
             track_timeout: 120.0,
             track_drop_distance: 150.0,

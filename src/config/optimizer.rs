@@ -20,8 +20,8 @@
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698 — Section 4.1 parameters.
 
 use crate::optim::{
-    Algorithm, AmplitudeSchedule, Explosion, FwaParams, GaussianMutation, GwoParams, LevySampler,
-    Limits, LotfwaParams, MlotfwaParams, PsoParams, Selection,
+    Algorithm, Explosion, FwaParams, GwoParams, Limits, LotfwaParams, MlotfwaParams, PsoParams,
+    Selection,
 };
 use serde::{Deserialize, Serialize};
 use std::time::Duration;
@@ -65,27 +65,18 @@ pub struct OptimizerConfig {
     /// MLoTFWA: read z_init / z_fin as percentages of the generation's
     /// explosion sparks instead of counts (true).
     pub gaussian_as_percent: bool,
-    /// MLoTFWA minimum-amplitude schedule: `efwa`, `geometric`, `dynamic` or `success`.
-    pub amplitude_schedule: AmplitudeSchedule,
-    /// MLoTFWA Gaussian-spark form: `scale`, `toward_best` or `toward_best_line`.
-    pub gaussian_mutation: GaussianMutation,
-    /// MLoTFWA with the dynamic or success schedule: largest amplitude as a
-    /// multiple of the core amplitude (`inf`: unbounded).
+    /// MLoTFWA: largest amplitude of the other fireworks as a multiple of
+    /// the core (best) firework's amplitude (`inf`: unbounded).
     pub amplitude_cap: f64,
-    /// MLoTFWA with the success schedule: the share of the core firework's
-    /// sparks that must beat it for its amplitude to grow (0.2).
+    /// MLoTFWA: the share of the core firework's sparks that must beat it
+    /// for its amplitude to grow (0.2, the 1/5 success rule).
     pub success_rate: f64,
-    /// MLoTFWA dynamic / success schedules: the core amplitude's factor after
-    /// a success (1.2).
+    /// MLoTFWA: the core amplitude's factor after a success (1.2).
     pub core_amplification: f64,
-    /// MLoTFWA dynamic / success schedules: the core amplitude's factor
-    /// otherwise (0.8).
+    /// MLoTFWA: the core amplitude's factor otherwise (0.8).
     pub core_reduction: f64,
     /// MLoTFWA: add GFWA's guided spark to each firework's explosion (true).
     pub guided_sparks: bool,
-    /// MLoTFWA: how the Lévy steps are drawn, `pair` or `ziggurat` (the
-    /// same distribution).
-    pub levy_sampler: LevySampler,
     /// MLoTFWA explosion: `levy` (the paper's) or `uniform` (every
     /// coordinate in a uniform box; not the paper's).
     pub explosion: Explosion,
@@ -144,14 +135,11 @@ impl Default for OptimizerConfig {
             gaussian_final: m.gaussian_final,
             learning_rate: m.learning_rate,
             gaussian_as_percent: m.gaussian_as_percent,
-            amplitude_schedule: m.amplitude_schedule,
-            gaussian_mutation: m.gaussian_mutation,
             amplitude_cap: m.amplitude_cap,
             success_rate: m.success_rate,
             core_amplification: m.core_amplification,
             core_reduction: m.core_reduction,
             guided_sparks: m.guided_sparks,
-            levy_sampler: m.levy_sampler,
             explosion: m.explosion,
             selection: m.selection,
             exploration_phase: m.exploration_phase,
@@ -239,14 +227,11 @@ impl OptimizerConfig {
             gaussian_final: self.gaussian_final,
             learning_rate: self.learning_rate,
             gaussian_as_percent: self.gaussian_as_percent,
-            amplitude_schedule: self.amplitude_schedule,
-            gaussian_mutation: self.gaussian_mutation,
             amplitude_cap: self.amplitude_cap,
             success_rate: self.success_rate,
             core_amplification: self.core_amplification,
             core_reduction: self.core_reduction,
             guided_sparks: self.guided_sparks,
-            levy_sampler: self.levy_sampler,
             explosion: self.explosion,
             selection: self.selection,
             exploration_phase: self.exploration_phase,
@@ -325,6 +310,24 @@ mod tests {
         assert_eq!(back, c);
         assert!(toml::from_str::<OptimizerConfig>("sparkz = 3").is_err());
         assert!(toml::from_str::<OptimizerConfig>("algorithm = \"de\"").is_err());
+    }
+
+    #[test]
+    fn removed_keys_are_refused_by_name() {
+        // Retired with their variants: the success schedule, the scaling
+        // Gaussian spark and the ziggurat Lévy sampler are the only forms.
+        for (key, value) in [
+            ("amplitude_schedule", "\"success\""),
+            ("gaussian_mutation", "\"scale\""),
+            ("levy_sampler", "\"ziggurat\""),
+        ] {
+            let e = toml::from_str::<OptimizerConfig>(&format!("{key} = {value}")).unwrap_err();
+            let message = e.to_string();
+            assert!(
+                message.contains(&format!("unknown field `{key}`")),
+                "{message}"
+            );
+        }
     }
 
     #[test]

@@ -32,11 +32,11 @@ use crate::optim::{Bounds, Limits, Optimizer, Rng};
 use crate::{Error, Result};
 use std::time::{Duration, Instant};
 
-/// With `heading_along_motion`, a leader whose reference stands still looks
-/// towards its reference point once it is further than this, m.
+/// A leader whose reference stands still looks towards its reference point
+/// once it is further than this, m.
 const HEADING_REF_DISTANCE: f64 = 3.0;
-/// With `heading_along_motion`, a follower further than this from its slot
-/// looks towards the slot instead of copying the leader's heading, m.
+/// A follower further than this from its slot looks towards the slot
+/// instead of copying the leader's heading, m.
 const FOLLOWER_HEADING_DISTANCE: f64 = 10.0;
 
 /// The heading sweep near the goal advances its phase as if its half-width
@@ -44,8 +44,8 @@ const FOLLOWER_HEADING_DISTANCE: f64 = 10.0;
 /// jitter.
 const SCAN_MIN_AMPLITUDE: f64 = 0.17;
 
-/// With `heading_along_motion`, a vehicle slower than this (and asked to be)
-/// turns to look at a lost track, m/s ...
+/// A vehicle slower than this (and asked to be) turns to look at a lost
+/// track, m/s ...
 const LOOK_SPEED: f64 = 0.4;
 /// ... whose uncertainty radius exceeds this, m, and whose grown zone is
 /// within the warning distance.
@@ -184,7 +184,6 @@ pub struct Agent {
     path_start: [f64; 3],
     path_dir: [f64; 3],
     path_len: f64,
-    path_yaw: f64,
     s_ref: f64,
     detour: DetourPlanner,
     detour_obstacles: Vec<DetourObstacle>,
@@ -301,7 +300,7 @@ impl Agent {
             optimizers.push(make_optimizer(&Bounds::new(lo, hi)?)?);
         }
         let weights = CostWeights::new(&cfg, &scenario.zones);
-        let mut detour = DetourPlanner::with_costs(
+        let mut detour = DetourPlanner::new(
             start,
             dir,
             len,
@@ -309,7 +308,6 @@ impl Agent {
             [cfg.detour_lateral_cost, cfg.detour_vertical_cost],
             [0.0; 4],
         );
-        detour.set_fade_slope(cfg.detour_rate / cfg.nominal_speed);
         if cfg.detour_footprint {
             let offsets: Vec<[f64; 3]> = scenario
                 .vehicles
@@ -321,7 +319,6 @@ impl Agent {
             let back = detour.back_extent_of(&offsets);
             detour.set_back_extent(back);
         }
-        detour.set_lattice(cfg.detour_planner == crate::config::control::DetourMode::Lattice);
         Ok(Agent {
             index,
             leader,
@@ -337,7 +334,6 @@ impl Agent {
             path_start: start,
             path_dir: dir,
             path_len: len,
-            path_yaw: yaw,
             s_ref: 0.0,
             detour,
             detour_obstacles: Vec::with_capacity(16),
@@ -397,11 +393,6 @@ impl Agent {
     /// The obstacle tracks this vehicle keeps.
     pub fn tracks(&self) -> &[super::tracker::Track] {
         self.tracker.tracks()
-    }
-
-    /// The leader's current reference detours (empty for a follower).
-    pub fn detours(&self) -> &[super::detour::Detour] {
-        self.detour.detours()
     }
 
     /// The feedback correction currently applied to the predictions, m.
@@ -511,16 +502,14 @@ impl Agent {
         }
         let first = self.state.is_none();
         self.feedback.update(state.position(), self.one_step.take());
-        if self.cfg.track_reachable_set {
-            let view = super::tracker::View {
-                sonar: &self.sonar,
-                psi: self.sonar.look(state.eta[4], t),
-            };
-            self.tracker
-                .update_with_view(t, state.position(), Some(view), contacts);
-        } else {
-            self.tracker.update(t, state.position(), contacts);
-        }
+        // tracks are reachable sets: what the sonar covered and did not
+        // see moves and shrinks them (negative information)
+        let view = super::tracker::View {
+            sonar: &self.sonar,
+            psi: self.sonar.look(state.eta[4], t),
+        };
+        self.tracker
+            .update_with_view(t, state.position(), Some(view), contacts);
         if first && self.role == Role::Leader {
             self.s_ref = self.progress(&state.position());
         }
@@ -781,17 +770,12 @@ impl Agent {
                 self.detour_obstacles.clear();
                 for tr in self.tracker.tracks() {
                     self.detour_obstacles.push(DetourObstacle {
-                        track: tr.id,
                         center: tr.predict(t),
                         clear: tr.radius
                             + self.zones.obstacle_danger
                             + cfg.obstacle_margin
                             + cfg.detour_clearance
-                            + if cfg.track_reachable_set {
-                                self.tracker.uncertainty(tr, t)
-                            } else {
-                                0.0
-                            },
+                            + self.tracker.uncertainty(tr, t),
                     });
                 }
                 self.detour
@@ -828,8 +812,7 @@ impl Agent {
                     });
                 // a panning sonar head looks aside by itself: the hull
                 // sweeps only for a head fixed to it
-                let scan_on = cfg.heading_along_motion
-                    && self.sonar.pan_amplitude == 0.0
+                let scan_on = self.sonar.pan_amplitude == 0.0
                     && ((cfg.scan_distance > 0.0 && path_len - s_now < cfg.scan_distance)
                         || s_now < cfg.scan_departure_distance
                         || lost_near);
@@ -870,10 +853,7 @@ impl Agent {
                     // the heading looks `heading_lookahead` metres ahead
                     // along the reference, so the corners and small wiggles
                     // of the planned displacement do not turn the hull
-                    let ahead = if cfg.heading_along_motion
-                        && cfg.heading_lookahead > 0.0
-                        && s < self.path_len
-                    {
+                    let ahead = if cfg.heading_lookahead > 0.0 && s < self.path_len {
                         let sa = s + cfg.heading_lookahead;
                         let steps =
                             (j + 1) as f64 + cfg.heading_lookahead / (cfg.nominal_speed * dt);
@@ -886,9 +866,7 @@ impl Agent {
                     } else {
                         [0.0, 0.0]
                     };
-                    let yaw = if !cfg.heading_along_motion {
-                        self.path_yaw
-                    } else if ahead[0].hypot(ahead[1]) > HEADING_REF_DISTANCE {
+                    let yaw = if ahead[0].hypot(ahead[1]) > HEADING_REF_DISTANCE {
                         ahead[1].atan2(ahead[0])
                     } else if vel[0].hypot(vel[1]) > 0.2 {
                         vel[1].atan2(vel[0])
@@ -899,7 +877,7 @@ impl Agent {
                         // heading it came with instead of turning to the line
                         self.hold_yaw
                     };
-                    if j == 0 && cfg.heading_along_motion {
+                    if j == 0 {
                         self.hold_yaw = yaw;
                     }
                     let mut sweep =
@@ -931,9 +909,7 @@ impl Agent {
                         prob.ref_att[j] = lp.attitude;
                         // far from its slot, a follower looks where it goes
                         let to_ref = [prob.ref_pos[j][0] - pos[0], prob.ref_pos[j][1] - pos[1]];
-                        if cfg.heading_along_motion
-                            && to_ref[0].hypot(to_ref[1]) > FOLLOWER_HEADING_DISTANCE
-                        {
+                        if to_ref[0].hypot(to_ref[1]) > FOLLOWER_HEADING_DISTANCE {
                             prob.ref_att[j][1] = to_ref[1].atan2(to_ref[0]);
                         }
                     }
@@ -952,27 +928,25 @@ impl Agent {
 
         // a slow vehicle turns to look at the nearest track it has lost sight
         // of, so its uncertainty ball does not grow for ever around it
-        if cfg.heading_along_motion {
-            let own = eta_dot(&state.eta, &state.nu);
-            let ref_speed = prob.ref_vel[0][0].hypot(prob.ref_vel[0][1]);
-            if own[0].hypot(own[1]) < LOOK_SPEED && ref_speed < LOOK_SPEED {
-                let mut nearest: Option<(f64, [f64; 3])> = None;
-                for tr in self.tracker.tracks() {
-                    let u = self.tracker.uncertainty(tr, t);
-                    if u < LOOK_UNCERTAINTY {
-                        continue;
-                    }
-                    let c = tr.predict(t);
-                    let gap = dist(c, pos) - tr.radius - self.zones.obstacle_danger - u;
-                    if gap < self.zones.obstacle_warning && nearest.is_none_or(|(g, _)| gap < g) {
-                        nearest = Some((gap, c));
-                    }
+        let own = eta_dot(&state.eta, &state.nu);
+        let ref_speed = prob.ref_vel[0][0].hypot(prob.ref_vel[0][1]);
+        if own[0].hypot(own[1]) < LOOK_SPEED && ref_speed < LOOK_SPEED {
+            let mut nearest: Option<(f64, [f64; 3])> = None;
+            for tr in self.tracker.tracks() {
+                let u = self.tracker.uncertainty(tr, t);
+                if u < LOOK_UNCERTAINTY {
+                    continue;
                 }
-                if let Some((_, c)) = nearest {
-                    let yaw = (c[1] - pos[1]).atan2(c[0] - pos[0]);
-                    for j in 0..p {
-                        prob.ref_att[j][1] = yaw;
-                    }
+                let c = tr.predict(t);
+                let gap = dist(c, pos) - tr.radius - self.zones.obstacle_danger - u;
+                if gap < self.zones.obstacle_warning && nearest.is_none_or(|(g, _)| gap < g) {
+                    nearest = Some((gap, c));
+                }
+            }
+            if let Some((_, c)) = nearest {
+                let yaw = (c[1] - pos[1]).atan2(c[0] - pos[0]);
+                for j in 0..p {
+                    prob.ref_att[j][1] = yaw;
                 }
             }
         }

@@ -2,72 +2,50 @@
 //!
 //! The paper's leader tracks the straight line to the goal (Section 5.1), and
 //! its avoidance terms (J3) are too weak with its weights to bend the path
-//! (SPEC §4). With a short window, a reference running straight through an
-//! obstacle leaves the leader stalled at the front of the danger zone. So the
-//! leader's reference is displaced around every tracked obstacle whose grown
-//! danger zone (R_l + R_danger + margin + `detour_clearance`) crosses the
-//! line: of the four ways round (down, up, right, left of the line) the one
-//! with the smallest weighted displacement (`detour_lateral_cost`,
-//! `detour_vertical_cost` per metre; each way grown by the formation's extent
-//! on the obstacle's side when `detour_footprint` is on) that does not lead
-//! into another known obstacle is chosen, and kept for that track
-//! (hysteresis), and the displacement is blended in and out over
-//! `detour_ramp` metres with a smoothstep.
-//!
-//! That per-obstacle choice cannot plan through clutter: round one obstacle
-//! into the next, or two neighbours asking for opposite sides. The
-//! **lattice** mode plans through all known zones at once: stations every
-//! 8 m along the line from the leader's progress up to 160 m ahead, at each
-//! a grid of lateral (±96 m) and vertical (±32 m) offsets 4 m apart; from
-//! one station to the next the offset moves by at most three grid steps
-//! laterally and two vertically (slopes 1.5 and 1), except from the
-//! reference's current displacement to the first station, which may move
-//! any distance (the displacement rates `detour_rate` and
-//! `detour_vertical_rate` limit how fast the
-//! reference makes it, so a late-seen zone can still be cleared). Dynamic
-//! programming finds the profile of least cost: per metre of change and,
-//! weakly, per metre of displacement held (both weighted by
-//! `detour_lateral_cost` / `detour_vertical_cost`), a small pull towards the
-//! previous plan (so near-equal sides do not flip), a return to the line at
-//! the goal, and a large penalty (growing with depth) for a station whose
-//! formation cross-section (the leader's offset grown by the formation's
-//! extent on every side, and behind it along the line) meets a grown zone —
-//! a penalty, not a prohibition, so a plan always exists and the least
-//! intrusion wins when every way is shut. The formation's extent shrinks to
-//! the leader's point over the last `detour_ramp` metres, and the goal's
-//! station carries no zone penalty, so the reference always ends at the goal
-//! (the MPC's constraints keep the vehicles out of a zone that covers it).
+//! (`docs/method.md` §4). With a short window, a reference running straight
+//! through an obstacle leaves the leader stalled at the front of the danger
+//! zone, and a choice of way round per obstacle cannot plan through clutter
+//! (round one obstacle into the next, or two neighbours asking for opposite
+//! sides). So the leader's reference is displaced by a profile planned
+//! through all known zones at once, each grown (R_l + R_danger + margin +
+//! `detour_clearance`): stations every 8 m along the line from the leader's
+//! progress up to 160 m ahead, at each a lattice of lateral (±96 m) and
+//! vertical (±32 m) offsets 4 m apart; from one station to the next the
+//! offset moves by at most three grid steps laterally and two vertically
+//! (slopes 1.5 and 1), except from the reference's current displacement to
+//! the first station, which may move any distance (the displacement rates
+//! `detour_rate` and `detour_vertical_rate` limit how fast the reference
+//! makes it, so a late-seen zone can still be cleared). Dynamic programming
+//! finds the profile of least cost: per metre of change and, weakly, per
+//! metre of displacement held (both weighted by `detour_lateral_cost` /
+//! `detour_vertical_cost`), a small pull towards the previous plan (so
+//! near-equal sides do not flip), a return to the line at the goal, and a
+//! large penalty (growing with depth) for a station whose formation
+//! cross-section (the leader's offset grown by the formation's extent on
+//! every side, `detour_footprint`, and behind it along the line) meets a
+//! grown zone — a penalty, not a prohibition, so a plan always exists and
+//! the least intrusion wins when every way is shut. The formation's extent
+//! shrinks to the leader's point over the last `detour_ramp` metres, and the
+//! goal's station carries no zone penalty, so the reference always ends at
+//! the goal (the MPC's constraints keep the vehicles out of a zone that
+//! covers it).
 //!
 //! The programme is skipped when its answer is known: with the reference
 //! and the previous plan on the line and no grown zone meeting the line at
 //! any station, every profile but the line's costs more than 0, so the plan
 //! is the line itself (the same plan, bit for bit).
 
-/// One displacement of the reference.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Detour {
-    /// Track the detour belongs to.
-    pub track: u32,
-    /// Along-path position of the obstacle, m.
-    pub s_center: f64,
-    /// Full displacement (earth frame), m.
-    pub offset: [f64; 3],
-    /// Half-length of the fully displaced part, m.
-    pub half: f64,
-}
-
 /// An obstacle as the planner sees it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DetourObstacle {
-    /// Track id.
-    pub track: u32,
     /// Centre, m.
     pub center: [f64; 3],
     /// Radius of the zone to clear (R_l + R_danger + margins), m.
     pub clear: f64,
 }
 
-/// Chooses and remembers the detours of the leader's reference.
+/// Plans the displacement of the leader's reference (see the module
+/// documentation) and remembers the plan.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DetourPlanner {
     start: [f64; 3],
@@ -78,10 +56,6 @@ pub struct DetourPlanner {
     length: f64,
     costs: [f64; 2],
     footprint: [f64; 4],
-    fade_slope: f64,
-    choices: Vec<(u32, usize)>,
-    detours: Vec<Detour>,
-    lattice: bool,
     back: f64,
     plan: Vec<[f64; 3]>,
     prev_plan: Vec<[f64; 3]>,
@@ -122,19 +96,12 @@ const BLOCKED: f64 = 1e5;
 const BLOCKED_DEPTH: f64 = 1e3;
 
 impl DetourPlanner {
-    /// For the line of `length` m from `start` along unit vector `dir`,
-    /// blending over `ramp` m. Within half a ramp of the line's end every
-    /// detour fades out, so the reference always ends at the goal.
-    pub fn new(start: [f64; 3], dir: [f64; 3], length: f64, ramp: f64) -> Self {
-        Self::with_costs(start, dir, length, ramp, [1.5, 1.0], [0.0; 4])
-    }
-
-    /// As [`DetourPlanner::new`], with the cost per metre of a lateral and a
-    /// vertical way round (`costs`), and the formation's extent about the
-    /// leader (`footprint`: towards +lateral, −lateral, up, down, m): a way
-    /// round that passes the obstacle on one side is grown by the extent of
-    /// the formation on that side.
-    pub fn with_costs(
+    /// For the line of `length` m from `start` along unit vector `dir`, the
+    /// formation's extent shrinking to the leader's point over the last
+    /// `ramp` m, with the cost per metre of lateral and of vertical
+    /// displacement (`costs`), and the formation's extent about the leader
+    /// (`footprint`: towards +lateral, −lateral, up, down, m).
+    pub fn new(
         start: [f64; 3],
         dir: [f64; 3],
         length: f64,
@@ -163,10 +130,6 @@ impl DetourPlanner {
             length,
             costs,
             footprint: footprint.map(|v| v.max(0.0)),
-            fade_slope: f64::INFINITY,
-            choices: Vec::with_capacity(16),
-            detours: Vec::with_capacity(16),
-            lattice: false,
             back: 0.0,
             plan: Vec::with_capacity(STATIONS + 1),
             prev_plan: Vec::with_capacity(STATIONS + 1),
@@ -188,14 +151,8 @@ impl DetourPlanner {
         [self.lat, self.vert]
     }
 
-    /// Plan through the free space of all known zones (the lattice mode of
-    /// the module documentation) instead of choosing a way round each.
-    pub fn set_lattice(&mut self, on: bool) {
-        self.lattice = on;
-    }
-
-    /// The formation's extent behind the leader along the line, m (the
-    /// lattice checks a zone against the whole formation's length).
+    /// The formation's extent behind the leader along the line, m (a zone
+    /// is checked against the whole formation's length).
     pub fn set_back_extent(&mut self, back: f64) {
         self.back = back.max(0.0);
     }
@@ -209,9 +166,9 @@ impl DetourPlanner {
             .fold(0.0f64, f64::max)
     }
 
-    /// The lattice plan: (along-path position, lateral, vertical offset) per
-    /// station, m (empty in the per-obstacle mode or before an update).
-    pub fn lattice_plan(&self) -> &[[f64; 3]] {
+    /// The plan: (along-path position, lateral, vertical offset) per
+    /// station, m (empty before the first update).
+    pub fn plan(&self) -> &[[f64; 3]] {
         &self.plan
     }
 
@@ -230,168 +187,41 @@ impl DetourPlanner {
         f
     }
 
-    /// Set the formation's extent used to grow each way round (see
-    /// [`DetourPlanner::with_costs`]).
+    /// Set the formation's extent about the leader (see
+    /// [`DetourPlanner::new`]).
     pub fn set_footprint(&mut self, footprint: [f64; 4]) {
         self.footprint = footprint.map(|v| v.max(0.0));
     }
 
-    /// The steepest return to the line the leader can follow, as lateral
-    /// metres per metre along it (its displacement rate over its nominal
-    /// speed): near the goal the detours fade out over
-    /// max(ramp/2, largest displacement / slope), so the reference does not
-    /// reach the goal still displaced. ∞ (the default) fades over ramp/2.
-    pub fn set_fade_slope(&mut self, slope: f64) {
-        self.fade_slope = if slope > 0.0 { slope } else { f64::INFINITY };
-    }
-
-    /// The current detours.
-    pub fn detours(&self) -> &[Detour] {
-        &self.detours
-    }
-
-    /// Recompute the detours from the obstacles; `s_now` is the leader's
-    /// progress along the line (obstacles well behind it are ignored).
+    /// Re-plan from the obstacles, starting at the reference's displacement
+    /// at `s_now`, the leader's progress along the line (obstacles well
+    /// behind it are ignored).
     pub fn update(&mut self, s_now: f64, obstacles: &[DetourObstacle]) {
         let current = self.offset(s_now);
         self.update_from(s_now, current, obstacles);
     }
 
     /// As [`DetourPlanner::update`], with the reference's current
-    /// displacement `current` (earth frame): the lattice plan starts there
-    /// (the per-obstacle mode ignores it).
+    /// displacement `current` (earth frame), where the plan starts.
     pub fn update_from(&mut self, s_now: f64, current: [f64; 3], obstacles: &[DetourObstacle]) {
-        self.detours.clear();
-        if self.lattice {
-            self.update_lattice(
-                s_now,
-                [dot(current, self.lat), dot(current, self.vert)],
-                obstacles,
-            );
-            return;
-        }
-        for o in obstacles {
-            let rel = sub(o.center, self.start);
-            let s_c = dot(rel, self.dir);
-            let a = dot(rel, self.lat);
-            let b = dot(rel, self.vert);
-            let rq = o.clear;
-            if a * a + b * b >= rq * rq || s_c < s_now - rq - self.ramp {
-                continue;
-            }
-            // the formation's part on the obstacle's side must clear it too:
-            // passing below, the vehicles above the leader are nearest
-            let [fl, fr, fu, fd] = self.footprint;
-            let dv_lo = ((rq + fu).powi(2) - a * a).max(0.0).sqrt();
-            let dv_hi = ((rq + fd).powi(2) - a * a).max(0.0).sqrt();
-            let dl_lo = ((rq + fl).powi(2) - b * b).max(0.0).sqrt();
-            let dl_hi = ((rq + fr).powi(2) - b * b).max(0.0).sqrt();
-            // down, up, right, left
-            let cands = [
-                (0.0, b - dv_lo),
-                (0.0, b + dv_hi),
-                (a - dl_lo, 0.0),
-                (a + dl_hi, 0.0),
-            ];
-            let prev = self
-                .choices
-                .iter()
-                .find(|(id, _)| *id == o.track)
-                .map(|(_, c)| *c);
-            let mut best = (f64::INFINITY, 0usize);
-            for (k, (pa, pb)) in cands.iter().enumerate() {
-                // lateral ways round cost more: they break the formation's
-                // horizontal shape, a vertical one moves it as a whole
-                let mut score = self.costs[1] * pb.abs() + self.costs[0] * pa.abs();
-                let x = [
-                    self.start[0] + self.dir[0] * s_c + self.lat[0] * pa + self.vert[0] * pb,
-                    self.start[1] + self.dir[1] * s_c + self.lat[1] * pa + self.vert[1] * pb,
-                    self.start[2] + self.dir[2] * s_c + self.lat[2] * pa + self.vert[2] * pb,
-                ];
-                for q in obstacles {
-                    let s_q = dot(sub(q.center, self.start), self.dir);
-                    if q.track != o.track
-                        && (s_q - s_c).abs() < q.clear
-                        && norm(sub(x, q.center)) < q.clear
-                    {
-                        score += 1000.0;
-                    }
-                }
-                if prev == Some(k) {
-                    score -= 0.25 * rq;
-                }
-                if score < best.0 - 1e-9 {
-                    best = (score, k);
-                }
-            }
-            let k = best.1;
-            match self.choices.iter_mut().find(|(id, _)| *id == o.track) {
-                Some(c) => c.1 = k,
-                None => self.choices.push((o.track, k)),
-            }
-            let (pa, pb) = cands[k];
-            self.detours.push(Detour {
-                track: o.track,
-                s_center: s_c,
-                offset: [
-                    self.lat[0] * pa + self.vert[0] * pb,
-                    self.lat[1] * pa + self.vert[1] * pb,
-                    self.lat[2] * pa + self.vert[2] * pb,
-                ],
-                half: rq,
-            });
-        }
+        self.update_plan(
+            s_now,
+            [dot(current, self.lat), dot(current, self.vert)],
+            obstacles,
+        );
     }
 
-    /// The displacement of the reference at along-path position `s`: per
-    /// axis (lateral, vertical) the largest weighted displacement of any
-    /// detour, so overlapping detours blend continuously.
+    /// The displacement of the reference at along-path position `s`: the
+    /// plan's offsets, linear between stations and held beyond its ends.
     pub fn offset(&self, s: f64) -> [f64; 3] {
-        if self.lattice {
-            let [a, b] = interpolate(&self.plan, s);
-            return [
-                self.lat[0] * a + self.vert[0] * b,
-                self.lat[1] * a + self.vert[1] * b,
-                self.lat[2] * a + self.vert[2] * b,
-            ];
-        }
-        let biggest = self
-            .detours
-            .iter()
-            .map(|d| norm(d.offset))
-            .fold(0.0f64, f64::max);
-        let fade = (0.5 * self.ramp).max(biggest / self.fade_slope);
-        let g = ((self.length - s) / fade).clamp(0.0, 1.0);
-        let g = g * g * (3.0 - 2.0 * g);
-        let (mut la, mut ve) = (0.0f64, 0.0f64);
-        for d in &self.detours {
-            let x = (s - d.s_center).abs();
-            let w = if x <= d.half {
-                1.0
-            } else if x >= d.half + self.ramp {
-                0.0
-            } else {
-                let u = 1.0 - (x - d.half) / self.ramp;
-                u * u * (3.0 - 2.0 * u)
-            };
-            let a = dot(d.offset, self.lat) * w * g;
-            let b = dot(d.offset, self.vert) * w * g;
-            if a.abs() > la.abs() {
-                la = a;
-            }
-            if b.abs() > ve.abs() {
-                ve = b;
-            }
-        }
+        let [a, b] = interpolate(&self.plan, s);
         [
-            self.lat[0] * la + self.vert[0] * ve,
-            self.lat[1] * la + self.vert[1] * ve,
-            self.lat[2] * la + self.vert[2] * ve,
+            self.lat[0] * a + self.vert[0] * b,
+            self.lat[1] * a + self.vert[1] * b,
+            self.lat[2] * a + self.vert[2] * b,
         ]
     }
-}
 
-impl DetourPlanner {
     /// Add to `node_cost` (one station's grid) the penalty of every grid
     /// point where the formation's cross-section at station `s`, the leader
     /// displaced by the point's offsets, meets a grown zone.
@@ -466,7 +296,7 @@ impl DetourPlanner {
         }
     }
 
-    fn update_lattice(&mut self, s_now: f64, start: [f64; 2], obstacles: &[DetourObstacle]) {
+    fn update_plan(&mut self, s_now: f64, start: [f64; 2], obstacles: &[DetourObstacle]) {
         let (cl, cv) = (self.costs[0], self.costs[1]);
         let s0 = s_now.clamp(0.0, self.length);
         let ks = (((self.length - s0) / STATION).ceil() as usize).clamp(1, STATIONS);
@@ -634,7 +464,7 @@ impl DetourPlanner {
     }
 }
 
-/// The (lateral, vertical) offset of a lattice plan at `s` (linear between
+/// The (lateral, vertical) offset of a plan at `s` (linear between
 /// stations, held beyond its ends; 0 for an empty plan).
 fn interpolate(plan: &[[f64; 3]], s: f64) -> [f64; 2] {
     let (Some(first), Some(last)) = (plan.first(), plan.last()) else {
@@ -666,102 +496,9 @@ fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
-fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
 
 #[cfg(test)]
 mod tests {
-    use super::*;
-
-    #[test]
-    fn goes_under_a_centred_obstacle_and_blends() {
-        let mut p = DetourPlanner::new([0.0, 0.0, -100.0], [1.0, 0.0, 0.0], 1000.0, 50.0);
-        let o = DetourObstacle {
-            track: 0,
-            center: [80.0, 0.0, -100.0],
-            clear: 40.0,
-        };
-        p.update(0.0, &[o]);
-        let d = p.offset(80.0);
-        assert!((d[2] + 40.0).abs() < 1e-9, "{d:?}");
-        assert_eq!(p.offset(80.0 + 40.0 + 50.0), [0.0; 3]);
-        let mid = p.offset(80.0 - 40.0 - 25.0);
-        assert!((mid[2] + 20.0).abs() < 1e-9, "{mid:?}");
-        // an obstacle above the line: go down by the least amount
-        let o2 = DetourObstacle {
-            track: 1,
-            center: [180.0, 0.0, -75.0],
-            clear: 45.0,
-        };
-        p.update(0.0, &[o, o2]);
-        let d = p.offset(180.0);
-        assert!((d[2] - (25.0 - 45.0)).abs() < 1e-9, "{d:?}");
-        // far off the line: nothing
-        let o3 = DetourObstacle {
-            track: 2,
-            center: [120.0, 80.0, -100.0],
-            clear: 45.0,
-        };
-        p.update(0.0, &[o3]);
-        assert_eq!(p.offset(120.0), [0.0; 3]);
-        // fades out at the end of the line
-        let mut q = DetourPlanner::new([0.0, 0.0, -100.0], [1.0, 0.0, 0.0], 100.0, 50.0);
-        q.update(0.0, &[o]);
-        assert_eq!(q.offset(100.0), [0.0; 3]);
-    }
-    #[test]
-    fn costs_choose_the_side_and_the_footprint_grows_the_way_round() {
-        let o = DetourObstacle {
-            track: 0,
-            center: [80.0, 0.0, -100.0],
-            clear: 40.0,
-        };
-        // vertical metres dear: the way round is lateral
-        let mut p = DetourPlanner::with_costs(
-            [0.0, 0.0, -100.0],
-            [1.0, 0.0, 0.0],
-            1000.0,
-            50.0,
-            [1.0, 4.0],
-            [0.0; 4],
-        );
-        p.update(0.0, &[o]);
-        let d = p.offset(80.0);
-        assert!(
-            d[2].abs() < 1e-9 && (d[1].abs() - 40.0).abs() < 1e-9,
-            "{d:?}"
-        );
-        // the formation's 20 m on each side: the way round grows by 20 m
-        let f = p.footprint_of(&[[-20.0, 20.0, 0.0], [-20.0, -20.0, 0.0], [0.0; 3]]);
-        assert_eq!(f, [20.0, 20.0, 0.0, 0.0]);
-        p.set_footprint(f);
-        p.update(0.0, &[o]);
-        let d = p.offset(80.0);
-        assert!((d[1].abs() - 60.0).abs() < 1e-9, "{d:?}");
-        // and the fade near the goal starts early enough for the return rate
-        let mut q = DetourPlanner::with_costs(
-            [0.0, 0.0, -100.0],
-            [1.0, 0.0, 0.0],
-            200.0,
-            50.0,
-            [1.0, 4.0],
-            [0.0; 4],
-        );
-        q.set_fade_slope(0.5);
-        let near = DetourObstacle {
-            track: 1,
-            center: [140.0, 0.0, -100.0],
-            clear: 40.0,
-        };
-        q.update(0.0, &[near]);
-        // fade length 40 / 0.5 = 80 m: at 40 m before the end, half faded
-        let d = q.offset(160.0);
-        assert!((d[1].abs() - 20.0).abs() < 1e-6, "{d:?}");
-    }
-}
-#[cfg(test)]
-mod lattice_tests {
     use super::*;
 
     #[test]
@@ -777,8 +514,7 @@ mod lattice_tests {
             let mut full = planner(400.0);
             full.full_programme = true;
             let zones: Vec<DetourObstacle> = (0..(u() * 4.0) as u32)
-                .map(|track| DetourObstacle {
-                    track,
+                .map(|_| DetourObstacle {
                     center: [
                         400.0 * u(),
                         (if u() < 0.5 { -1.0 } else { 1.0 }) * (20.0 + 100.0 * u()),
@@ -793,17 +529,9 @@ mod lattice_tests {
                 assert_eq!(current, full.offset(s));
                 quick.update_from(s, current, &zones);
                 full.update_from(s, current, &zones);
-                assert_eq!(
-                    quick.lattice_plan(),
-                    full.lattice_plan(),
-                    "at {s}: {zones:?}"
-                );
+                assert_eq!(quick.plan(), full.plan(), "at {s}: {zones:?}");
                 taken += usize::from(
-                    current == [0.0; 3]
-                        && quick
-                            .lattice_plan()
-                            .iter()
-                            .all(|p| p[1] == 0.0 && p[2] == 0.0),
+                    current == [0.0; 3] && quick.plan().iter().all(|p| p[1] == 0.0 && p[2] == 0.0),
                 );
                 s += 13.0 + 10.0 * u();
             }
@@ -825,21 +553,17 @@ mod lattice_tests {
         let mut beside = planner(300.0);
         beside.full_programme = true;
         let far = DetourObstacle {
-            track: 1,
             center: [100.0, 5000.0, -100.0],
             clear: 30.0,
         };
         beside.update_from(12.0, [0.0; 3], &[far]);
-        assert_eq!(full.lattice_plan(), beside.lattice_plan());
-        assert_eq!(quick.lattice_plan(), full.lattice_plan());
-        assert_eq!(quick.lattice_plan().len(), 21);
-        assert!(quick
-            .lattice_plan()
-            .iter()
-            .all(|p| p[1] == 0.0 && p[2] == 0.0));
+        assert_eq!(full.plan(), beside.plan());
+        assert_eq!(quick.plan(), full.plan());
+        assert_eq!(quick.plan().len(), 21);
+        assert!(quick.plan().iter().all(|p| p[1] == 0.0 && p[2] == 0.0));
         // displaced, the programme runs and brings the reference back
         quick.update_from(20.0, [0.0, 12.0, 0.0], &[]);
-        let plan = quick.lattice_plan();
+        let plan = quick.plan();
         assert_eq!(plan[0][1].abs(), 12.0);
         assert_eq!(plan.last().unwrap()[1], 0.0);
     }
@@ -854,7 +578,6 @@ mod lattice_tests {
             [50.0, 0.0, 1e300],
         ] {
             let o = DetourObstacle {
-                track: 1,
                 center,
                 clear: 10.0,
             };
@@ -865,8 +588,21 @@ mod lattice_tests {
         }
     }
 
+    #[test]
+    fn the_formations_extent_comes_from_the_followers_offsets() {
+        // the paper's V behind the leader: 20 m either side, 20 m back
+        let p = planner(300.0);
+        let offsets = [[-20.0, 20.0, 0.0], [-20.0, -20.0, 0.0], [0.0; 3]];
+        assert_eq!(p.footprint_of(&offsets), [20.0, 20.0, 0.0, 0.0]);
+        assert_eq!(p.back_extent_of(&offsets), 20.0);
+        // below and above the leader, ahead of it: no extent behind
+        let offsets = [[5.0, 0.0, -8.0], [5.0, 0.0, 3.0]];
+        assert_eq!(p.footprint_of(&offsets), [0.0, 0.0, 3.0, 8.0]);
+        assert_eq!(p.back_extent_of(&offsets), 0.0);
+    }
+
     fn planner(length: f64) -> DetourPlanner {
-        let mut p = DetourPlanner::with_costs(
+        let mut p = DetourPlanner::new(
             [0.0, 0.0, -100.0],
             [1.0, 0.0, 0.0],
             length,
@@ -874,7 +610,6 @@ mod lattice_tests {
             [1.0, 4.0],
             [20.0, 20.0, 0.0, 0.0],
         );
-        p.set_lattice(true);
         p.set_back_extent(20.0);
         p
     }
@@ -919,7 +654,6 @@ mod lattice_tests {
     fn goes_round_an_obstacle_with_the_whole_formation_and_back_to_the_line() {
         let mut p = planner(300.0);
         let o = [DetourObstacle {
-            track: 0,
             center: [80.0, 0.0, -100.0],
             clear: 45.0,
         }];
@@ -932,7 +666,7 @@ mod lattice_tests {
         assert!(d[1].abs() >= 65.0 && d[2].abs() < 1e-9, "{d:?}");
         assert!(clear_along(&p, &o, 8.0, 160.0));
         // well past it, back on the line
-        let end = p.lattice_plan().last().unwrap();
+        let end = p.plan().last().unwrap();
         assert!(end[1].abs() <= 20.0, "{end:?}");
     }
 
@@ -943,19 +677,17 @@ mod lattice_tests {
         // both (here by going round both on one side)
         let obs = [
             DetourObstacle {
-                track: 0,
                 center: [70.0, 25.0, -100.0],
                 clear: 40.0,
             },
             DetourObstacle {
-                track: 1,
                 center: [90.0, -30.0, -100.0],
                 clear: 40.0,
             },
         ];
         let mut p = planner(400.0);
         p.update(0.0, &obs);
-        assert!(clear_along(&p, &obs, 8.0, 160.0), "{:?}", p.lattice_plan());
+        assert!(clear_along(&p, &obs, 8.0, 160.0), "{:?}", p.plan());
     }
 
     #[test]
@@ -963,16 +695,14 @@ mod lattice_tests {
         let mut p = planner(120.0);
         // the reference now displaced 30 m to the right, a zone just ahead on it
         let o = [DetourObstacle {
-            track: 0,
             center: [20.0, -30.0, -100.0],
             clear: 25.0,
         }];
         p.update_from(0.0, [0.0, -30.0, 0.0], &o);
-        let first = p.lattice_plan()[1];
+        let first = p.plan()[1];
         assert!((first[1] + 30.0).abs() > 20.0, "{first:?}");
         // the goal station is the goal, even with a zone reaching over it
         let near = [DetourObstacle {
-            track: 0,
             center: [110.0, 15.0, -100.0],
             clear: 25.0,
         }];
@@ -982,7 +712,7 @@ mod lattice_tests {
             let cur = q.offset(s);
             q.update_from(s, cur, &near);
         }
-        let end = *q.lattice_plan().last().unwrap();
+        let end = *q.plan().last().unwrap();
         assert_eq!([end[0], end[1], end[2]], [120.0, 0.0, 0.0]);
         assert_eq!(q.offset(120.0), [0.0; 3]);
     }

@@ -1,14 +1,14 @@
 //! Building blocks shared by every algorithm: the evaluation bookkeeper that
 //! enforces [`Limits`] and tracks the best point, the boundary mappings
-//! (the paper's mirror reflection, Eq. 24, and FWA's modular mapping), the
-//! Lévy step of the explosion (Eq. 23), a ziggurat normal sampler and small
-//! random helpers.
+//! (the paper's mirror reflection, Eq. 24, and FWA's modular mapping),
+//! Mantegna's constant σ of the Lévy step (Eq. 23; the step itself is drawn
+//! in [`super::levy`]), a ziggurat normal sampler and small random helpers.
 //!
 //! Nothing here allocates after construction.
 //!
 //! ## References
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698 — Eqs. 23–24.
-//! * Mantegna (1994), Phys. Rev. E 49, 4677 — the Lévy-stable step generator.
+//! * Mantegna (1994), Phys. Rev. E 49, 4677 — the Lévy-stable step's σ.
 //! * Marsaglia, Tsang (2000), "The Ziggurat Method for Generating Random
 //!   Variables", J. Stat. Softw. 5(8) — the normal sampler.
 //! * Lemire (2019), "Fast Random Integer Generation in an Interval", ACM TOMACS
@@ -56,42 +56,6 @@ pub fn mantegna_sigma(chi: f64) -> f64 {
     let den = gamma((1.0 + chi) / 2.0) * chi * 2f64.powf((chi - 1.0) / 2.0);
     (num / den).powf(1.0 / chi)
 }
-
-/// One Lévy step of Eq. 23: `0.01 · r_a · σ / |r_b|^{1/χ}` with
-/// r_a, r_b ~ N(0, 1) and χ = 1.5 (`sigma` = [`mantegna_sigma`]`(1.5)`):
-/// [`levy_fill`] of one entry, so `n` calls give the values of one
-/// `levy_fill` of `n` entries.
-#[inline]
-pub fn levy(rng: &mut Rng, sigma: f64) -> f64 {
-    let (mut s, mut t) = ([0.0], [0.0]);
-    levy_fill(rng, sigma, &mut s, &mut t);
-    s[0]
-}
-
-/// `x^{−1/3}` for `x ≥ 0` (`+inf` at 0): a bit-level first guess refined by
-/// two Newton steps `y ← y (4 − x y³) / 3` — plain IEEE arithmetic, so the
-/// same on every machine, and several times faster than a library `cbrt`
-/// (relative error below 1.2e-5 for normal `x`, 2.6e-10 with a third step: far below what a random
-/// step's distribution could show).
-#[inline]
-pub fn inv_cbrt(x: f64) -> f64 {
-    if !(f64::MIN_POSITIVE..f64::INFINITY).contains(&x) {
-        return if x > 0.0 && x.is_finite() {
-            x.powf(-1.0 / 3.0)
-        } else if x == f64::INFINITY {
-            0.0
-        } else if x == 0.0 {
-            f64::INFINITY
-        } else {
-            f64::NAN
-        };
-    }
-    inv_cbrt_normal(x)
-}
-
-/// The first guess of [`inv_cbrt`]: `MAGIC − hi(x)/3` as the high word of
-/// `y`, `hi(x)` the high word of `x`'s bits.
-const INV_CBRT_MAGIC_HI: u32 = 0x553E_F0FF;
 
 /// The 256-layer ziggurat of the unnormalised normal density
 /// `f(x) = exp(−x²/2)` (Marsaglia & Tsang 2000): layer edges `x[i]`, falling
@@ -191,33 +155,6 @@ pub fn index(rng: &mut Rng, n: usize) -> usize {
     ((u128::from(rng.next_u64()) * n as u128) >> 64) as usize
 }
 
-/// Fill `steps` with Lévy steps of Eq. 23, `0.01 · r_a · σ / |r_b|^{1/χ}`.
-///
-/// Each step's pair (r_a, r_b) comes from one 64-bit word, a ziggurat draw
-/// from each 32-bit half (low half r_a; 8 bits of layer and 24 of position,
-/// against 52 for [`normal`]). The common case runs in a loop without a call,
-/// so the generator's state can stay in registers; a word with a rejected
-/// half (about 2 % of them) leaves it for the ziggurat's slow path, which
-/// draws further full words. The arithmetic runs in a separate
-/// dependency-free loop that the processor can pipeline. `scratch` must be
-/// at least as long as `steps`.
-///
-/// On x86-64 processors with AVX2 and BMI2 ([`fast_simd`]) this runs a copy
-/// compiled for them: the same IEEE operations, so the same bits.
-#[inline]
-pub fn levy_fill(rng: &mut Rng, sigma: f64, steps: &mut [f64], scratch: &mut [f64]) {
-    #[cfg(target_arch = "x86_64")]
-    if fast_simd() {
-        #[allow(unsafe_code)]
-        // SAFETY: the processor supports AVX2 and BMI2 (`fast_simd`).
-        unsafe {
-            levy_fill_avx2(rng, sigma, steps, scratch)
-        };
-        return;
-    }
-    levy_fill_inline(rng, sigma, steps, scratch);
-}
-
 /// Whether this x86-64 processor has AVX2 and BMI2, for which the hot loops
 /// have a copy compiled (the same arithmetic, four vector lanes instead of
 /// two and non-destructive shifts). Always `false` elsewhere.
@@ -233,95 +170,11 @@ pub fn fast_simd() -> bool {
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-#[allow(unsafe_code)]
-#[target_feature(enable = "avx2,bmi2")]
-unsafe fn levy_fill_avx2(rng: &mut Rng, sigma: f64, steps: &mut [f64], scratch: &mut [f64]) {
-    levy_fill_inline(rng, sigma, steps, scratch);
-}
-
-/// [`levy_fill`] without the dispatch, always inlined, so that a caller
-/// compiled for AVX2 and BMI2 gets the loops compiled for them too.
-#[inline(always)]
-pub(crate) fn levy_fill_inline(rng: &mut Rng, sigma: f64, steps: &mut [f64], scratch: &mut [f64]) {
-    use rand::Rng as _;
-    let z = ziggurat();
-    let c = 0.01 * sigma;
-    let n = steps.len().min(scratch.len());
-    let mut k = 0;
-    while k < n {
-        let mut bits = 0;
-        while k < n {
-            bits = rng.next_u64();
-            let (a, b) = (bits as u32, (bits >> 32) as u32);
-            let (ia, ib) = ((a & 0xff) as usize, (b & 0xff) as usize);
-            let ra = position32(a) * z.x[ia];
-            let rb = position32(b) * z.x[ib];
-            if ra.abs() >= z.x[ia + 1] || rb.abs() >= z.x[ib + 1] {
-                break;
-            }
-            steps[k] = c * ra;
-            scratch[k] = rb * rb;
-            k += 1;
-        }
-        if k < n {
-            let (ra, rb) = normal_pair_rest(z, rng, bits);
-            steps[k] = c * ra;
-            // r_b is never 0 on the 32-bit path (its positions are
-            // midpoints); the floor guards the slow path's 52-bit draws.
-            scratch[k] = (rb * rb).max(f64::MIN_POSITIVE);
-            k += 1;
-        }
-    }
-    for (s, t) in steps[..n].iter_mut().zip(&scratch[..n]) {
-        *s *= inv_cbrt_normal(*t);
-    }
-}
-
-/// The two normals of a word `bits` one of whose halves the fast path of
-/// [`levy_fill`] rejected: each half's ziggurat draw, completed by
-/// [`normal_slow`] where it was rejected.
-#[cold]
-#[inline(never)]
-fn normal_pair_rest(z: &'static Ziggurat, rng: &mut Rng, bits: u64) -> (f64, f64) {
-    let a = normal32(z, rng, bits as u32);
-    let b = normal32(z, rng, (bits >> 32) as u32);
-    (a, b)
-}
-
-/// A ziggurat draw from the 32-bit word `w`: layer from its low 8 bits,
-/// position from [`position32`].
-#[inline(always)]
-fn normal32(z: &'static Ziggurat, rng: &mut Rng, w: u32) -> f64 {
-    let i = (w & 0xff) as usize;
-    let u = position32(w);
-    let x = u * z.x[i];
-    if x.abs() < z.x[i + 1] {
-        return x;
-    }
-    normal_slow(rng, z, i, u)
-}
-
 /// The position `u ∈ (−1, 1)` of a 32-bit ziggurat draw: the midpoints of a
 /// 2^24 grid from its high 24 bits, never 0.
 #[inline(always)]
 pub(crate) fn position32(w: u32) -> f64 {
     ((w >> 8) as f64 + 0.5) * (2.0 / (1u32 << 24) as f64) - 1.0
-}
-
-/// [`inv_cbrt`] for a normal, finite `x > 0` (not checked): the same
-/// arithmetic without the range test, so a loop over it has no branch.
-#[inline(always)]
-fn inv_cbrt_normal(x: f64) -> f64 {
-    // The first guess from the high word alone (the low 32 bits move it by
-    // less than 2^−20): a 32-bit division by 3, which vector units can do
-    // by multiplication, instead of a 64-bit one.
-    let q = ((x.to_bits() >> 32) as u32) / 3;
-    let mut y = f64::from_bits(u64::from(INV_CBRT_MAGIC_HI.wrapping_sub(q)) << 32);
-    for _ in 0..2 {
-        y *= (4.0 - x * y * y * y) * (1.0 / 3.0);
-    }
-    y
 }
 
 /// Mirror reflection into `[lo, hi]` (the paper's Eq. 24), repeated as often
@@ -635,40 +488,8 @@ impl Evaluator {
     }
 }
 
-/// Helpers for the tests of the Lévy steps, here and in [`super::levy`].
-#[cfg(test)]
-pub(crate) mod test_support {
-    use super::{normal, LEVY_CHI};
-    use crate::optim::Rng;
-
-    /// `n` steps of the textbook generator of Eq. 23: two 52-bit normals
-    /// and `powf`.
-    pub fn textbook_steps(rng: &mut Rng, sigma: f64, n: usize) -> Vec<f64> {
-        (0..n)
-            .map(|_| {
-                let (ra, rb) = (normal(rng), normal(rng));
-                0.01 * ra * sigma / rb.abs().powf(1.0 / LEVY_CHI)
-            })
-            .collect()
-    }
-
-    /// Replace every value by its magnitude and sort them ascending.
-    pub fn sort_magnitudes(v: &mut [f64]) {
-        for s in v.iter_mut() {
-            *s = s.abs();
-        }
-        v.sort_unstable_by(f64::total_cmp);
-    }
-
-    /// The quantile `q` of the sorted sample `v`.
-    pub fn quantile(v: &[f64], q: f64) -> f64 {
-        v[((v.len() - 1) as f64 * q).round() as usize]
-    }
-}
-
 #[cfg(test)]
 mod tests {
-    use super::test_support::{quantile, sort_magnitudes, textbook_steps};
     use super::*;
 
     #[test]
@@ -706,17 +527,6 @@ mod tests {
     }
 
     #[test]
-    fn inv_cbrt_is_accurate() {
-        for &x in &[1e-300, 1e-30, 1e-8, 0.001, 0.3, 1.0, 2.0, 27.0, 1e9, 1e200] {
-            let want = 1.0 / f64::cbrt(x);
-            let got = inv_cbrt(x);
-            assert!(((got - want) / want).abs() < 1.2e-5, "{x}: {got} vs {want}");
-        }
-        assert_eq!(inv_cbrt(0.0), f64::INFINITY);
-        assert!(inv_cbrt(1e-310) > 0.0);
-    }
-
-    #[test]
     fn mantegna_sigma_for_chi_1_5() {
         // Γ(2.5) sin(0.75π) / (Γ(1.25) · 1.5 · 2^0.25) = 0.581 368…, ^(2/3)
         assert!((mantegna_sigma(1.5) - 0.696_574_502_557_696_5).abs() < 1e-9);
@@ -747,66 +557,6 @@ mod tests {
     fn modular_mapping_is_fwa_eq_4() {
         assert!((modular(7.0, -5.0, 5.0) - (-5.0 + 7.0 % 10.0)).abs() < 1e-15);
         assert!((modular(-12.0, -5.0, 5.0) - (-5.0 + 2.0)).abs() < 1e-15);
-    }
-
-    #[test]
-    fn levy_fill_gives_the_values_of_repeated_levy_steps() {
-        let sigma = mantegna_sigma(LEVY_CHI);
-        let (mut a, mut b) = (
-            crate::optim::rng_from_seed(5),
-            crate::optim::rng_from_seed(5),
-        );
-        let mut steps = vec![0.0; 3000];
-        let mut scratch = vec![0.0; 3000];
-        levy_fill(&mut a, sigma, &mut steps, &mut scratch);
-        for (k, &s) in steps.iter().enumerate() {
-            assert_eq!(s.to_bits(), levy(&mut b, sigma).to_bits(), "entry {k}");
-        }
-        // Both generators end in the same state.
-        assert_eq!(normal(&mut a).to_bits(), normal(&mut b).to_bits());
-    }
-
-    #[test]
-    fn levy_fill_dispatched_and_portable_agree_bit_for_bit() {
-        // `levy_fill` takes the AVX2/BMI2 copy where the processor has
-        // them; `levy_fill_inline` here is compiled for the baseline.
-        let sigma = mantegna_sigma(LEVY_CHI);
-        let (mut a, mut b) = (
-            crate::optim::rng_from_seed(11),
-            crate::optim::rng_from_seed(11),
-        );
-        for len in [1, 3, 15, 30, 1000] {
-            let (mut s1, mut t1) = (vec![0.0; len], vec![0.0; len]);
-            let (mut s2, mut t2) = (vec![0.0; len], vec![0.0; len]);
-            levy_fill(&mut a, sigma, &mut s1, &mut t1);
-            levy_fill_inline(&mut b, sigma, &mut s2, &mut t2);
-            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-            assert_eq!(bits(&s1), bits(&s2), "length {len}");
-        }
-        assert_eq!(normal(&mut a).to_bits(), normal(&mut b).to_bits());
-    }
-
-    #[test]
-    fn levy_fill_has_mantegnas_distribution() {
-        // Against the textbook generator: two 52-bit normals and `powf`.
-        let sigma = mantegna_sigma(LEVY_CHI);
-        let n = 200_000;
-        let mut rng = crate::optim::rng_from_seed(77);
-        let mut fast = vec![0.0; n];
-        let mut scratch = vec![0.0; n];
-        levy_fill(&mut rng, sigma, &mut fast, &mut scratch);
-        let mut slow = textbook_steps(&mut rng, sigma, n);
-        assert!(fast.iter().all(|s| s.is_finite()));
-        let negative = fast.iter().filter(|s| **s < 0.0).count() as f64 / n as f64;
-        assert!((negative - 0.5).abs() < 0.005, "{negative}");
-        sort_magnitudes(&mut fast);
-        sort_magnitudes(&mut slow);
-        for q in [0.1, 0.25, 0.5, 0.75, 0.9, 0.99] {
-            let (f, s) = (quantile(&fast, q), quantile(&slow, q));
-            // Sampling error: below 0.4 % in the body, 1.2 % at 0.99 (seed 77).
-            let tol = if q < 0.95 { 0.01 } else { 0.03 };
-            assert!(((f - s) / s).abs() < tol, "quantile {q}: {f} vs {s}");
-        }
     }
 
     #[test]

@@ -370,8 +370,31 @@ pub(crate) fn levy_fill_inline(rng: &mut Rng, sigma: f64, steps: &mut [f64]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::optim::common::test_support::{quantile, sort_magnitudes, textbook_steps};
-    use crate::optim::common::{mantegna_sigma, LEVY_CHI};
+    use crate::optim::common::{mantegna_sigma, normal, LEVY_CHI};
+
+    /// `n` steps of the textbook generator of Eq. 23: two 52-bit normals
+    /// and `powf`.
+    fn textbook_steps(rng: &mut Rng, sigma: f64, n: usize) -> Vec<f64> {
+        (0..n)
+            .map(|_| {
+                let (ra, rb) = (normal(rng), normal(rng));
+                0.01 * ra * sigma / rb.abs().powf(1.0 / LEVY_CHI)
+            })
+            .collect()
+    }
+
+    /// Replace every value by its magnitude and sort them ascending.
+    fn sort_magnitudes(v: &mut [f64]) {
+        for s in v.iter_mut() {
+            *s = s.abs();
+        }
+        v.sort_unstable_by(f64::total_cmp);
+    }
+
+    /// The quantile `q` of the sorted sample `v`.
+    fn quantile(v: &[f64], q: f64) -> f64 {
+        v[((v.len() - 1) as f64 * q).round() as usize]
+    }
 
     #[test]
     fn the_density_integrates_to_one_and_matches_its_tail() {

@@ -6,15 +6,15 @@
 //! 1. **Explosion** (Eqs. 19–23): firework i throws `ŝ_i` sparks (Eq. 19
 //!    bounded by Eq. 20 to `[round(a·m), round(b·m)]`) with amplitude `A_i`
 //!    (Eq. 21), floored at a minimum amplitude that shrinks with the budget
-//!    (EFWA's schedule); by default the best (core) firework's amplitude is
-//!    adapted instead by the 1/5 success rule: ×1.2 after a generation in
-//!    which more than a fifth of its sparks beat it, ×0.8 otherwise
-//!    ([`AmplitudeSchedule::Success`]; Eq. 21 gives it ≈ 0, and the paper
-//!    does not say what it uses). Each spark moves
+//!    (EFWA's schedule, [`min_amplitude`]); the best (core) firework's
+//!    amplitude is adapted instead by the 1/5 success rule: ×1.2 after a
+//!    generation in which more than a fifth of its sparks beat it, ×0.8
+//!    otherwise ([`succeeded`], [`core_amplitude`]; Eq. 21 gives it ≈ 0, and
+//!    the paper does not say what it uses). Each spark moves
 //!    `z = max(1, round(d·U(0,1)))` random coordinates by `A_i · w_k · Lévy`
 //!    (w_k the box width in that coordinate, Lévy per Eq. 23 with its factor
-//!    0.01, drawn by default from a ziggurat of its own density,
-//!    [`super::levy`]) and is reflected into the box (Eq. 24). Then (default on,
+//!    0.01, drawn from a ziggurat of its own density, [`super::levy`]) and
+//!    is reflected into the box (Eq. 24). Then (default on,
 //!    `guided_sparks`) one **guided spark** per firework as in GFWA: the
 //!    firework plus the mean of its best 20 % sparks minus the mean of its
 //!    worst 20 %, reflected into the box.
@@ -22,9 +22,8 @@
 //!    linearly from `z_init` to `z_fin` over the budget, read by default as a
 //!    percentage of the generation's explosion sparks (140 % → 70 %;
 //!    `gaussian_as_percent = false` reads it as a count), a copy of a
-//!    random firework or explosion spark is mutated — by default one random
-//!    coordinate multiplied by `N(1, 1)` and reflected into the box
-//!    ([`GaussianMutation`] lists EFWA's alternatives).
+//!    random firework or explosion spark is mutated — one random coordinate
+//!    multiplied by `N(1, 1)` and reflected into the box.
 //! 3. **Selection**: the n best of fireworks + sparks (elitist; during the
 //!    exploration phase, below, each firework's best descendant).
 //! 4. **Loser elimination** (Eqs. 27–29): with `δ_j` the improvement of
@@ -69,7 +68,8 @@
 //! * Li, Tan (2018), "Loser-Out Tournament-Based Fireworks Algorithm for
 //!   Multimodal Function Optimization", IEEE Trans. Evol. Comput. 22(5).
 //! * Zheng, Janecek, Li, Tan (2014), "Dynamic Search in Fireworks
-//!   Algorithm", IEEE CEC 2014 (dynFWA's core-firework amplitude, ×1.2 / ×0.9).
+//!   Algorithm", IEEE CEC 2014 (dynFWA's core-firework amplitude and its
+//!   amplification ×1.2).
 //! * Rechenberg (1973), "Evolutionsstrategie" (the 1/5 success rule that
 //!   drives the core amplitude here).
 //! * Li, Zheng, Tan (2017), "The Effect of Information Utilization:
@@ -77,8 +77,8 @@
 //!   21(1) (GFWA's guided spark, σ = 0.2).
 
 use super::common::{
-    check_inputs, choose_dims, fast_simd, index, initial_point, levy_fill_inline, mantegna_sigma,
-    normal, reflect, unif, uniform_point, Evaluator, LEVY_CHI,
+    check_inputs, choose_dims, fast_simd, index, initial_point, mantegna_sigma, normal, reflect,
+    unif, uniform_point, Evaluator, LEVY_CHI,
 };
 use super::{Bounds, Objective, Optimizer, Rng, SolveReport};
 use std::cmp::Ordering::Less;
@@ -99,7 +99,7 @@ pub struct MlotfwaParams {
     /// Minimum amplitude at the start of the budget, same units as A (1.0).
     pub min_amplitude_init: f64,
     /// Minimum amplitude at the end of the budget, and the core amplitude's
-    /// floor with the dynamic and success schedules (1e-12).
+    /// floor (1e-12).
     pub min_amplitude_final: f64,
     /// Gaussian sparks in the first generation, z_init (140).
     pub gaussian_init: f64,
@@ -111,29 +111,21 @@ pub struct MlotfwaParams {
     /// of a count (true; false reads it as a count, as `G = Σ z_j`
     /// "repetitions" suggests).
     pub gaussian_as_percent: bool,
-    /// How the minimum amplitude evolves (see [`AmplitudeSchedule`]).
-    pub amplitude_schedule: AmplitudeSchedule,
-    /// The form of the Gaussian spark (see [`GaussianMutation`]).
-    pub gaussian_mutation: GaussianMutation,
     /// Add GFWA's guided spark to each firework's explosion (one evaluation
     /// per firework and generation; see [`GUIDE_FRACTION`]).
     pub guided_sparks: bool,
-    /// With [`AmplitudeSchedule::Dynamic`] or [`AmplitudeSchedule::Success`]:
-    /// the largest amplitude of any firework, as a multiple of the core
-    /// amplitude (`inf`: Eq. 21 unbounded).
+    /// The largest amplitude of any other firework, as a multiple of the
+    /// core amplitude (`inf`: Eq. 21 unbounded).
     pub amplitude_cap: f64,
-    /// With [`AmplitudeSchedule::Success`]: the share of the core firework's
-    /// explosion sparks that must beat it for the core amplitude to grow
-    /// (0.2, Rechenberg's 1/5).
+    /// The share of the core firework's explosion sparks that must beat it
+    /// for the core amplitude to grow (0.2, Rechenberg's 1/5,
+    /// [`SUCCESS_RATE`]).
     pub success_rate: f64,
-    /// With the dynamic and success schedules: the core amplitude's factor
-    /// after a successful generation (dynFWA's 1.2).
+    /// The core amplitude's factor after a successful generation (dynFWA's
+    /// 1.2, [`CORE_AMPLIFICATION`]).
     pub core_amplification: f64,
-    /// With the dynamic and success schedules: the core amplitude's factor
-    /// otherwise (0.8, [`SUCCESS_REDUCTION`]; dynFWA's is 0.9).
+    /// The core amplitude's factor otherwise (0.8, [`SUCCESS_REDUCTION`]).
     pub core_reduction: f64,
-    /// How the Lévy steps are drawn (see [`LevySampler`]; `Ziggurat`).
-    pub levy_sampler: LevySampler,
     /// How an explosion spark moves its firework (see [`Explosion`]; the
     /// paper's `Levy`).
     pub explosion: Explosion,
@@ -179,79 +171,19 @@ pub enum Selection {
     Independent,
 }
 
-/// How the explosion's Lévy steps (Eq. 23) are drawn: two ways to the same
-/// distribution, with different draws (the default, `Ziggurat`, costs about
-/// a third as much per step; `docs/optimizers.md`, "Speed").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum LevySampler {
-    /// Eq. 23 as written: two normal draws (a 32-bit ziggurat draw from each
-    /// half of one 64-bit word) and an inverse cube root per step
-    /// ([`super::common::levy_fill`]).
-    Pair,
-    /// A ziggurat of the step's own density: one 32-bit draw per step on the
-    /// fast path ([`super::levy`]).
-    Ziggurat,
-}
-
-/// How the minimum explosion amplitude (in practice the best firework's
-/// amplitude, Eq. 21 giving it ≈ 0) evolves during a solve.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum AmplitudeSchedule {
-    /// EFWA's budget schedule [`min_amplitude`] from `min_amplitude_init` to
-    /// `min_amplitude_final`, a floor for every firework.
-    Efwa,
-    /// A geometric budget schedule
-    /// `min_amplitude_init · (min_amplitude_final / min_amplitude_init)^p`
-    /// ([`geometric_min_amplitude`]), a floor for every firework.
-    Geometric,
-    /// dynFWA's core amplitude: it starts at `min_amplitude_init`, is
-    /// multiplied by `core_amplification` after a generation in which a spark
-    /// of the core firework beat it and by `core_reduction` otherwise, kept
-    /// within `[min_amplitude_final, amplitude]`. It replaces the core
-    /// (best) firework's amplitude; the others keep Eq. 21 floored by EFWA's
-    /// schedule and capped at `amplitude_cap` times the core amplitude.
-    Dynamic,
-    /// A core amplitude adapted by the success rate of the core firework's
-    /// explosion sparks (Rechenberg's 1/5 rule applied to dynFWA's core): it
-    /// starts at `min_amplitude_init`, is multiplied by
-    /// `core_amplification` after a generation in which more than
-    /// `success_rate` of the core's sparks beat it and by `core_reduction`
-    /// otherwise, kept within `[min_amplitude_final, amplitude]`; the other
-    /// fireworks as with [`AmplitudeSchedule::Dynamic`].
-    Success,
-}
-
-/// The form of a Gaussian spark (Eqs. 25–26; the extracted text lost the operator).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum GaussianMutation {
-    /// FWA's: one random coordinate multiplied by N(1, 1) (pulls toward 0).
-    Scale,
-    /// EFWA's: `z = max(1, round(d·U(0, 1)))` random coordinates moved with
-    /// one common `e ~ N(0, 1)`, `x_k + (x*_k − x_k)·e`, x* the best firework.
-    TowardBest,
-    /// Every coordinate moved with one common `e ~ N(0, 1)`,
-    /// `x + (x* − x)·e`: a random point on the line through the spark and the
-    /// best firework.
-    TowardBestLine,
-}
-
 /// GFWA's σ: the guided spark uses the best and the worst 20 % of a
 /// firework's explosion sparks.
 pub const GUIDE_FRACTION: f64 = 0.2;
 
-/// dynFWA's amplification of the core amplitude after an improvement (1.2).
+/// dynFWA's amplification of the core amplitude after a success (1.2).
 pub const CORE_AMPLIFICATION: f64 = 1.2;
-/// dynFWA's reduction of the core amplitude otherwise (0.9).
-pub const CORE_REDUCTION: f64 = 0.9;
-/// The default core reduction of [`AmplitudeSchedule::Success`] (0.8):
-/// faster than dynFWA's 0.9, which converges too slowly for MLoTFWA's
-/// ≈ 20 core sparks per generation (`docs/optimizers.md`, "Variants measured").
+/// The default reduction of the core amplitude after a generation without
+/// success (0.8): faster than dynFWA's 0.9, which converges too slowly for
+/// MLoTFWA's ≈ 20 core sparks per generation (`docs/optimizers.md`,
+/// "Variants measured").
 pub const SUCCESS_REDUCTION: f64 = 0.8;
-/// The success rate above which [`AmplitudeSchedule::Success`] amplifies
-/// the core amplitude (Rechenberg's 1/5).
+/// The success rate above which the core amplitude is amplified
+/// (Rechenberg's 1/5).
 pub const SUCCESS_RATE: f64 = 0.2;
 
 impl Default for MlotfwaParams {
@@ -268,14 +200,11 @@ impl Default for MlotfwaParams {
             gaussian_final: 70.0,
             learning_rate: 0.4,
             gaussian_as_percent: true,
-            amplitude_schedule: AmplitudeSchedule::Success,
-            gaussian_mutation: GaussianMutation::Scale,
             amplitude_cap: f64::INFINITY,
             guided_sparks: true,
             success_rate: SUCCESS_RATE,
             core_amplification: CORE_AMPLIFICATION,
             core_reduction: SUCCESS_REDUCTION,
-            levy_sampler: LevySampler::Ziggurat,
             explosion: Explosion::Levy,
             selection: Selection::Elitist,
             exploration_phase: EXPLORATION_PHASE,
@@ -388,27 +317,17 @@ pub fn min_amplitude(init: f64, fin: f64, p: f64) -> f64 {
     init - (init - fin) * ((2.0 - p) * p).sqrt()
 }
 
-/// The geometric minimum amplitude `init · (fin / init)^p` at budget
-/// fraction `p ∈ [0, 1]` (a constant rate of decay; `init` when `fin = 0`
-/// would make it degenerate, so `fin` is floored at `init · 1e-300`).
-pub fn geometric_min_amplitude(init: f64, fin: f64, p: f64) -> f64 {
-    let p = p.clamp(0.0, 1.0);
-    if init <= 0.0 {
-        return 0.0;
-    }
-    init * (fin.max(init * 1e-300) / init).powf(p)
-}
-
-/// dynFWA's update of the core amplitude: `× up` after an improvement
-/// (dynFWA: [`CORE_AMPLIFICATION`]), `× down` otherwise
-/// ([`CORE_REDUCTION`]), kept within `[lo, hi]`.
+/// dynFWA's update of the core amplitude: `× up` after a success
+/// ([`CORE_AMPLIFICATION`]), `× down` otherwise ([`SUCCESS_REDUCTION`]),
+/// kept within `[lo, hi]`.
 pub fn core_amplitude(amp: f64, improved: bool, up: f64, down: f64, lo: f64, hi: f64) -> f64 {
     let f = if improved { up } else { down };
     (amp * f).clamp(lo, hi)
 }
 
-/// The success test of [`AmplitudeSchedule::Success`]: more than
-/// `rate · thrown` of the core firework's `thrown` sparks beat it (`won`).
+/// The success test of the core amplitude (Rechenberg's 1/5 rule applied
+/// to dynFWA's core): more than `rate · thrown` of the core firework's
+/// `thrown` sparks beat it (`won`).
 pub fn succeeded(won: usize, thrown: usize, rate: f64) -> bool {
     thrown > 0 && won as f64 > rate * thrown as f64
 }
@@ -556,7 +475,6 @@ pub struct Mlotfwa {
     perm: Vec<usize>,
     tmp: Vec<f64>,
     steps: Vec<f64>,
-    scratch: Vec<f64>,
     ev: Evaluator,
     /// Whether generations run the copy compiled for AVX2 and BMI2
     /// ([`fast_simd`], detected at construction; the same results bit for bit).
@@ -611,7 +529,6 @@ impl Mlotfwa {
             perm: (0..d).collect(),
             tmp: vec![0.0; d],
             steps: vec![0.0; d],
-            scratch: vec![0.0; d],
             ev,
             simd: fast_simd(),
             bounds,
@@ -682,24 +599,16 @@ impl Mlotfwa {
             self.params.min_amplitude_init,
             self.params.min_amplitude_final,
         );
-        let amin = match self.params.amplitude_schedule {
-            AmplitudeSchedule::Geometric => geometric_min_amplitude(a0, a1, p),
-            _ => min_amplitude(a0, a1, p),
-        };
+        let amin = min_amplitude(a0, a1, p);
         let best_before = self.fw_cost[0];
         for a in &mut self.amps {
             *a = a.max(amin);
         }
-        if matches!(
-            self.params.amplitude_schedule,
-            AmplitudeSchedule::Dynamic | AmplitudeSchedule::Success
-        ) {
-            // The fireworks are sorted: firework 0 is the core (best) one.
-            self.amps[0] = self.core_amp;
-            let cap = self.params.amplitude_cap * self.core_amp;
-            for a in &mut self.amps[1..] {
-                *a = a.min(cap);
-            }
+        // The fireworks are sorted: firework 0 is the core (best) one.
+        self.amps[0] = self.core_amp;
+        let cap = self.params.amplitude_cap * self.core_amp;
+        for a in &mut self.amps[1..] {
+            *a = a.min(cap);
         }
 
         // 1. Explosion.
@@ -727,17 +636,7 @@ impl Mlotfwa {
                     let z = ((d as f64) * unif(rng)).round().max(1.0) as usize;
                     let dims = choose_dims(rng, &mut self.perm, z);
                     let z = dims.len();
-                    match self.params.levy_sampler {
-                        LevySampler::Pair => levy_fill_inline(
-                            rng,
-                            self.sigma,
-                            &mut self.steps[..z],
-                            &mut self.scratch[..z],
-                        ),
-                        LevySampler::Ziggurat => {
-                            super::levy::levy_fill_inline(rng, self.sigma, &mut self.steps[..z]);
-                        }
-                    }
+                    super::levy::levy_fill_inline(rng, self.sigma, &mut self.steps[..z]);
                     for (&k, &l) in self.perm[dims].iter().zip(&self.steps[..z]) {
                         if k < d {
                             x[k] = reflect(x[k] + amp * width[k] * l, lo[k], hi[k]);
@@ -764,22 +663,16 @@ impl Mlotfwa {
 
         let n_expl = self.pool_len;
         let (lo, hi) = (self.bounds.lower(), self.bounds.upper());
-        if self.params.amplitude_schedule == AmplitudeSchedule::Dynamic {
-            // dynFWA: amplify when a spark of the core firework improved on it.
-            let improved =
-                (0..n_expl).any(|q| self.pool_parent[q] == 0 && self.pool_cost[q] < best_before);
-            self.core_amp = self.adapt_core(improved);
-        } else if self.params.amplitude_schedule == AmplitudeSchedule::Success {
-            let (mut won, mut thrown) = (0usize, 0usize);
-            for q in 0..n_expl {
-                if self.pool_parent[q] == 0 {
-                    thrown += 1;
-                    won += usize::from(self.pool_cost[q] < best_before);
-                }
+        // The 1/5 rule on the core firework's explosion sparks.
+        let (mut won, mut thrown) = (0usize, 0usize);
+        for q in 0..n_expl {
+            if self.pool_parent[q] == 0 {
+                thrown += 1;
+                won += usize::from(self.pool_cost[q] < best_before);
             }
-            let improved = succeeded(won, thrown, self.params.success_rate);
-            self.core_amp = self.adapt_core(improved);
         }
+        let improved = succeeded(won, thrown, self.params.success_rate);
+        self.core_amp = self.adapt_core(improved);
 
         // 2. Gaussian sparks.
         let mut zj = gaussian_count(self.params.gaussian_init, self.params.gaussian_final, p);
@@ -801,27 +694,8 @@ impl Mlotfwa {
                 self.pool_parent[q]
             };
             let x = &mut self.pool[slot * d..(slot + 1) * d];
-            let best = &self.fw[..d];
-            match self.params.gaussian_mutation {
-                GaussianMutation::Scale => {
-                    let k = index(rng, d);
-                    x[k] = reflect(x[k] * (1.0 + normal(rng)), lo[k], hi[k]);
-                }
-                GaussianMutation::TowardBest => {
-                    let z = ((d as f64) * unif(rng)).round().max(1.0) as usize;
-                    let dims = choose_dims(rng, &mut self.perm, z);
-                    let e = normal(rng);
-                    for &k in &self.perm[dims] {
-                        x[k] = reflect(x[k] + (best[k] - x[k]) * e, lo[k], hi[k]);
-                    }
-                }
-                GaussianMutation::TowardBestLine => {
-                    let e = normal(rng);
-                    for k in 0..d {
-                        x[k] = reflect(x[k] + (best[k] - x[k]) * e, lo[k], hi[k]);
-                    }
-                }
-            }
+            let k = index(rng, d);
+            x[k] = reflect(x[k] * (1.0 + normal(rng)), lo[k], hi[k]);
             if let Some(c) = self.ev.eval(obj, x) {
                 self.pool_cost[slot] = c;
                 self.pool_parent[slot] = parent;
@@ -890,7 +764,7 @@ impl Mlotfwa {
         }
     }
 
-    /// The next core amplitude of the dynamic and success schedules.
+    /// The next core amplitude (the 1/5 rule's step).
     fn adapt_core(&self, improved: bool) -> f64 {
         core_amplitude(
             self.core_amp,
@@ -1135,13 +1009,7 @@ mod tests {
     }
 
     #[test]
-    fn geometric_and_dynamic_amplitudes_match_hand_computation() {
-        assert!((geometric_min_amplitude(1.0, 1e-4, 0.0) - 1.0).abs() < 1e-15);
-        assert!((geometric_min_amplitude(1.0, 1e-4, 0.5) - 1e-2).abs() < 1e-15);
-        assert!((geometric_min_amplitude(1.0, 1e-4, 1.0) - 1e-4).abs() < 1e-15);
-        assert!((geometric_min_amplitude(2.0, 0.0, 0.0) - 2.0).abs() < 1e-15);
-        assert!(geometric_min_amplitude(2.0, 0.0, 1.0) < 1e-290);
-        assert_eq!(geometric_min_amplitude(0.0, 0.0, 0.5), 0.0);
+    fn core_amplitudes_match_hand_computation() {
         assert!((core_amplitude(1.0, true, 1.2, 0.9, 1e-3, 20.0) - 1.2).abs() < 1e-15);
         assert!((core_amplitude(1.0, false, 1.2, 0.9, 1e-3, 20.0) - 0.9).abs() < 1e-15);
         assert_eq!(core_amplitude(19.0, true, 1.2, 0.9, 1e-3, 20.0), 20.0);
@@ -1160,7 +1028,6 @@ mod tests {
         let b = Bounds::cube(4, -1.0, 1.0).unwrap();
         for (sign, want) in [(-1.0, 1.2), (1.0, 0.8)] {
             let mut o = Mlotfwa::new(b.clone(), MlotfwaParams::default()).unwrap();
-            assert_eq!(o.params().amplitude_schedule, AmplitudeSchedule::Success);
             let count = std::cell::Cell::new(0.0);
             let mut f = |_: &[f64]| {
                 count.set(count.get() + 1.0);
@@ -1276,42 +1143,23 @@ mod tests {
     }
 
     #[test]
-    fn every_variant_stays_in_the_box_is_deterministic_and_converges() {
+    fn with_and_without_guided_sparks_it_stays_in_the_box_is_deterministic_and_converges() {
         let b = Bounds::new(
             vec![-3.0, -5.0, 0.5, -1.0, -2.0, -4.0, -1.0, -3.0, -2.0, -1.0],
             vec![4.0, 2.0, 6.0, 3.0, 2.0, 1.0, 5.0, 3.0, 2.0, 1.0],
         )
         .unwrap();
-        for schedule in [
-            AmplitudeSchedule::Efwa,
-            AmplitudeSchedule::Geometric,
-            AmplitudeSchedule::Dynamic,
-            AmplitudeSchedule::Success,
-        ] {
-            for mutation in [
-                GaussianMutation::Scale,
-                GaussianMutation::TowardBest,
-                GaussianMutation::TowardBestLine,
-            ] {
-                for guided in [false, true] {
-                    let p = MlotfwaParams {
-                        amplitude_schedule: schedule,
-                        gaussian_mutation: mutation,
-                        guided_sparks: guided,
-                        min_amplitude_final: 1e-6,
-                        ..MlotfwaParams::default()
-                    };
-                    let (inside, r1, r2) = solve_twice(&b, p, 20_000);
-                    assert!(inside, "{schedule:?} {mutation:?} {guided}");
-                    assert_eq!(r1.best_cost.to_bits(), r2.best_cost.to_bits());
-                    assert_eq!(r1.evaluations, 20_000);
-                    assert!(
-                        r1.best_cost < 1e-2,
-                        "{schedule:?} {mutation:?} {guided}: {}",
-                        r1.best_cost
-                    );
-                }
-            }
+        for guided in [false, true] {
+            let p = MlotfwaParams {
+                guided_sparks: guided,
+                min_amplitude_final: 1e-6,
+                ..MlotfwaParams::default()
+            };
+            let (inside, r1, r2) = solve_twice(&b, p, 20_000);
+            assert!(inside, "{guided}");
+            assert_eq!(r1.best_cost.to_bits(), r2.best_cost.to_bits());
+            assert_eq!(r1.evaluations, 20_000);
+            assert!(r1.best_cost < 1e-2, "{guided}: {}", r1.best_cost);
         }
     }
 
@@ -1467,7 +1315,7 @@ mod tests {
             (
                 Function::Ackley,
                 MlotfwaParams {
-                    levy_sampler: LevySampler::Pair,
+                    exploration_phase: 0.0,
                     ..MlotfwaParams::default()
                 },
             ),
@@ -1475,8 +1323,8 @@ mod tests {
             (
                 Function::Rastrigin,
                 MlotfwaParams {
-                    gaussian_mutation: GaussianMutation::TowardBest,
-                    amplitude_schedule: AmplitudeSchedule::Efwa,
+                    gaussian_as_percent: false,
+                    guided_sparks: false,
                     ..MlotfwaParams::default()
                 },
             ),

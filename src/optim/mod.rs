@@ -45,9 +45,7 @@ pub mod pso;
 pub use fwa::{Fwa, FwaParams};
 pub use gwo::{Gwo, GwoParams};
 pub use lotfwa::{Lotfwa, LotfwaParams};
-pub use mlotfwa::{
-    AmplitudeSchedule, Explosion, GaussianMutation, LevySampler, Mlotfwa, MlotfwaParams, Selection,
-};
+pub use mlotfwa::{Explosion, Mlotfwa, MlotfwaParams, Selection};
 pub use pso::{Pso, PsoParams};
 
 /// The optimization algorithms behind [`Optimizer`].
