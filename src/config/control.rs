@@ -1,6 +1,6 @@
 //! The `[controller]` section: DMPC cost weights (Eqs. 13–18), feedback
 //! compensation gains (Eqs. 10–12), the prediction window (Eq. 30) and the
-//! safety layer that makes the danger zones a hard constraint (SPEC §4).
+//! safety layer that makes the danger zones a hard constraint (`docs/method.md` §3).
 //!
 //! Every default that differs from the paper is a calibration documented, with
 //! its reason and measured effect, in `docs/method.md`.

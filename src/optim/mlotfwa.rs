@@ -1,6 +1,6 @@
 //! MLoTFWA — the fireworks algorithm with Lévy-flight explosion, an adaptive
 //! Gaussian-spark count and a four-grade loser-elimination mechanism (the
-//! paper's Section 3.4, Eqs. 19–29; restated in SPEC §7).
+//! paper's Section 3.4, Eqs. 19–29).
 //!
 //! One generation:
 //! 1. **Explosion** (Eqs. 19–23): firework i throws `ŝ_i` sparks (Eq. 19
