@@ -22,8 +22,13 @@
 //! * [`sim`] — the closed loop's one home: a control period in its
 //!   controller and plant halves, and a whole run, for every front end;
 //! * [`ffi`] — the C ABI, [`fmi2`] and [`fmu`] — the FMI 2.0 Co-Simulation glue
-//!   and the two FMUs; [`cli`] — the `auv-formation` command;
+//!   and the two FMUs;
 //! * [`campaign`] — the random-scenario safety campaign.
+//!
+//! The `auv-formation` command and its figures are the workspace member
+//! `cli/` (package `auv-formation-cli`), built on this library; nothing here
+//! imports it, so the C library and the FMU binaries carry no argument
+//! parser, progress bar or plotting.
 //!
 //! The core is layered; a module imports only those below it: [`rng`],
 //! [`geom`] and [`error`] at the bottom; [`optim`] above [`rng`] (its
@@ -37,7 +42,6 @@
 #![warn(missing_docs)]
 
 pub mod campaign;
-pub mod cli;
 pub mod config;
 pub mod control;
 pub mod error;
@@ -48,7 +52,6 @@ pub mod geom;
 pub mod metrics;
 pub mod optim;
 pub mod plant;
-pub mod plot;
 pub mod rng;
 pub mod sim;
 

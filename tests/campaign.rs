@@ -2,7 +2,8 @@
 //! feasible scenarios (checked here independently of the generator's own
 //! check, over many seeds), results do not depend on the thread count, the
 //! CSV has exactly the documented columns, and a saved failure replays its
-//! row — in process and through `auv-formation simulate`.
+//! row in process (through `auv-formation simulate`: the command line's
+//! `cli/tests/campaign_cli.rs`); the runner reports its progress.
 
 use auv_formation::campaign::{
     self, check_feasible, collisions, goal_slots, scenario_seed, CampaignOptions, CampaignSummary,
@@ -221,10 +222,29 @@ fn same_but_tc(a: &Row, b: &Row) {
 fn small_campaign_threads_csv_and_replay() {
     let one = tempfile::tempdir().unwrap();
     let two = tempfile::tempdir().unwrap();
-    let (rows1, sum1) = campaign::run(&options(one.path(), 1)).unwrap();
+    let reports = std::sync::Mutex::new(Vec::new());
+    let (rows1, sum1) = campaign::run_with_progress(&options(one.path(), 1), &|p| {
+        reports.lock().unwrap().push(p)
+    })
+    .unwrap();
     let (rows2, sum2) = campaign::run(&options(two.path(), 2)).unwrap();
     // thread count changes nothing but wall time
     assert_eq!(rows1.len(), 3);
+    // one report before the first scenario, then one per scenario, in order
+    // on one thread, with the failing count of the rows so far
+    let reports = reports.into_inner().unwrap();
+    assert_eq!(reports.len(), 4);
+    for (k, p) in reports.iter().enumerate() {
+        let failing = rows1[..k].iter().filter(|r| r.failed()).count();
+        assert_eq!(
+            *p,
+            campaign::Progress {
+                done: k,
+                total: 3,
+                failing
+            }
+        );
+    }
     for (a, b) in rows1.iter().zip(&rows2) {
         same_but_tc(a, b);
     }
@@ -275,7 +295,7 @@ fn small_campaign_threads_csv_and_replay() {
     o.ids = vec![1];
     let (rows, _) = campaign::run(&o).unwrap();
     same_but_tc(&rows[0], &rows1[1]);
-    // the saved failure replays its row exactly, in process ...
+    // the saved failure replays its row exactly, in process
     let row = &rows1[2];
     let file = one.path().join("failures").join("2.toml");
     let mut s = Scenario::load(&file).unwrap();
@@ -288,34 +308,7 @@ fn small_campaign_threads_csv_and_replay() {
     assert_eq!(s, options(one.path(), 1).scenario(2).unwrap());
     let out = simulate(&s, WorldKind::Plant, false, &mut |_, _| {}).unwrap();
     same_but_tc(&campaign::row_of(2, &s, &out.summary, 1.6), row);
-    // ... and through `auv-formation simulate --scenario … --seed …`
-    let replay = tempfile::tempdir().unwrap();
-    let status = std::process::Command::new(env!("CARGO_BIN_EXE_auv-formation"))
-        .args(["simulate", "--scenario"])
-        .arg(&file)
-        .args([
-            "--seed",
-            &row.seed.to_string(),
-            "--no-plots",
-            "--quiet",
-            "--out",
-        ])
-        .arg(replay.path())
-        .stdout(std::process::Stdio::null())
-        .status()
-        .unwrap();
-    assert!(status.success());
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(replay.path().join("summary.json")).unwrap())
-            .unwrap();
-    assert_eq!(json["danger_entries"], row.danger_entries);
-    assert_eq!(json["goal_reached"], row.goal_reached);
-    let iae = json["iae"].as_f64().unwrap();
-    assert!(
-        (iae - row.iae).abs() <= 1e-12 * row.iae.abs(),
-        "{iae} vs {}",
-        row.iae
-    );
+    // (the replay through the binary: cli/tests/campaign_cli.rs)
 }
 
 #[test]

@@ -5,6 +5,8 @@
 //! threads that does not change any result, and summarised as
 //! `campaign.csv`, `summary.md`, `summary.json` and one replayable scenario
 //! file per failing scenario (`failures/<id>.toml`). See `docs/campaign.md`.
+//! The runner reports its progress through a callback ([`run_with_progress`];
+//! the command line draws the bar).
 //!
 //! A **danger entry** is the metrics' count ([`crate::metrics::Summary::danger_entries`]):
 //! a vehicle entering an obstacle's danger zone (radius + R_danger) or two
@@ -53,8 +55,6 @@ pub struct CampaignOptions {
     pub threads: usize,
     /// Output directory.
     pub out: PathBuf,
-    /// Show a progress bar.
-    pub progress: bool,
     /// Cap every scenario's time limit at this many seconds (smoke runs and
     /// tests; part of the saved scenario, so replays see the same cap).
     pub duration_cap: Option<f64>,
@@ -72,7 +72,6 @@ impl CampaignOptions {
             ids: (0..scenarios).collect(),
             threads: std::thread::available_parallelism().map_or(1, |n| n.get()),
             out: out.into(),
-            progress: false,
             duration_cap: None,
             collision_distance: crate::plant::model::LENGTH,
             distributions: Distributions::default(),
@@ -331,8 +330,23 @@ impl CampaignSummary {
     }
 }
 
-fn csv_err(path: &Path, e: csv::Error) -> Error {
-    Error::io(path, std::io::Error::other(e.to_string()))
+/// Appends one CSV record (RFC 4180, `\n`-terminated): a field is quoted,
+/// its quotes doubled, only when it holds a comma, a quote or a line break.
+fn csv_record<S: AsRef<str>>(out: &mut String, fields: &[S]) {
+    for (k, f) in fields.iter().enumerate() {
+        if k > 0 {
+            out.push(',');
+        }
+        let f = f.as_ref();
+        if f.contains([',', '"', '\r', '\n']) {
+            out.push('"');
+            out.push_str(&f.replace('"', "\"\""));
+            out.push('"');
+        } else {
+            out.push_str(f);
+        }
+    }
+    out.push('\n');
 }
 
 /// Write `rows` as `campaign.csv` at `path`.
@@ -340,12 +354,12 @@ fn csv_err(path: &Path, e: csv::Error) -> Error {
 /// # Errors
 /// [`Error::Io`] on a write failure.
 pub fn write_csv(path: &Path, rows: &[Row]) -> Result<()> {
-    let mut w = csv::Writer::from_path(path).map_err(|e| csv_err(path, e))?;
-    w.write_record(CSV_COLUMNS).map_err(|e| csv_err(path, e))?;
+    let mut text = String::new();
+    csv_record(&mut text, &CSV_COLUMNS);
     for r in rows {
-        w.write_record(r.fields()).map_err(|e| csv_err(path, e))?;
+        csv_record(&mut text, &r.fields());
     }
-    w.flush().map_err(|e| Error::io(path, e))
+    std::fs::write(path, text).map_err(|e| Error::io(path, e))
 }
 
 /// The replayable scenario file of a failing scenario.
@@ -390,6 +404,30 @@ pub fn failure_toml(opts: &CampaignOptions, row: &Row, s: &Scenario) -> Result<S
 /// A scenario that cannot be generated; file errors. (A scenario whose run
 /// fails is a failing row, not an error.)
 pub fn run(opts: &CampaignOptions) -> Result<(Vec<Row>, CampaignSummary)> {
+    run_with_progress(opts, &|_| {})
+}
+
+/// How far a campaign is, as [`run_with_progress`] reports it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Progress {
+    /// Scenarios finished so far.
+    pub done: usize,
+    /// Scenarios of the campaign.
+    pub total: usize,
+    /// Failing scenarios among those finished.
+    pub failing: usize,
+}
+
+/// [`run`], calling `progress` once before the first scenario (`done` = 0)
+/// and after each finished scenario, from the worker threads (the command
+/// line draws its progress bar with it).
+///
+/// # Errors
+/// As [`run`].
+pub fn run_with_progress(
+    opts: &CampaignOptions,
+    progress: &(dyn Fn(Progress) + Sync),
+) -> Result<(Vec<Row>, CampaignSummary)> {
     let t0 = Instant::now();
     let mut ids = opts.ids.clone();
     ids.sort_unstable();
@@ -403,19 +441,14 @@ pub fn run(opts: &CampaignOptions) -> Result<(Vec<Row>, CampaignSummary)> {
     let threads = opts.threads.clamp(1, scenarios.len().max(1));
     let next = AtomicUsize::new(0);
     let rows: Mutex<Vec<Row>> = Mutex::new(Vec::with_capacity(scenarios.len()));
-    let bar = if opts.progress {
-        let b = indicatif::ProgressBar::new(scenarios.len() as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} scenarios {msg}",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        b
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
+    let total = scenarios.len();
+    let done = AtomicUsize::new(0);
     let failed = AtomicUsize::new(0);
+    progress(Progress {
+        done: 0,
+        total,
+        failing: 0,
+    });
     std::thread::scope(|sc| {
         for _ in 0..threads {
             sc.spawn(|| loop {
@@ -425,17 +458,19 @@ pub fn run(opts: &CampaignOptions) -> Result<(Vec<Row>, CampaignSummary)> {
                 };
                 let row = run_scenario(*id, s, opts.collision_distance);
                 if row.failed() {
-                    let n = failed.fetch_add(1, Ordering::SeqCst) + 1;
-                    bar.set_message(format!("({n} failing)"));
+                    failed.fetch_add(1, Ordering::SeqCst);
                 }
                 if let Ok(mut v) = rows.lock() {
                     v.push(row);
                 }
-                bar.inc(1);
+                progress(Progress {
+                    done: done.fetch_add(1, Ordering::SeqCst) + 1,
+                    total,
+                    failing: failed.load(Ordering::SeqCst),
+                });
             });
         }
     });
-    bar.finish_and_clear();
     let mut rows = rows
         .into_inner()
         .map_err(|_| Error::InvalidState("campaign result lock poisoned".into()))?;
@@ -465,4 +500,20 @@ pub fn run(opts: &CampaignOptions) -> Result<(Vec<Row>, CampaignSummary)> {
     let path = opts.out.join("summary.md");
     std::fs::write(&path, summary.markdown()).map_err(|e| Error::io(&path, e))?;
     Ok((rows, summary))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::csv_record;
+
+    #[test]
+    fn csv_fields_are_quoted_only_when_needed() {
+        let mut t = String::new();
+        csv_record(&mut t, &["1", "NaN", "true", "-0.25"]);
+        csv_record(&mut t, &["a,b", "say \"x\"", "two\nlines", ""]);
+        assert_eq!(
+            t,
+            "1,NaN,true,-0.25\n\"a,b\",\"say \"\"x\"\"\",\"two\nlines\",\n"
+        );
+    }
 }

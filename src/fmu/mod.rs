@@ -45,6 +45,16 @@ pub fn registry() -> Vec<FmuEntry> {
     ]
 }
 
+/// The FMUs the project ships (`auv-formation fmu package` without
+/// `--model`): every entry of [`registry`] but the test fixture of the FMI
+/// layer, [`probe::Fmi2Probe`], which its tests build themselves.
+pub fn deliverables() -> Vec<FmuEntry> {
+    registry()
+        .into_iter()
+        .filter(|e| e.model_identifier != <probe::Fmi2Probe as Fmi2Model>::MODEL_IDENTIFIER)
+        .collect()
+}
+
 /// The entry called `model_identifier`.
 pub fn find(model_identifier: &str) -> Option<FmuEntry> {
     registry()

@@ -1,8 +1,9 @@
 """Fixtures of the FMU tests: the packaged probe FMU and its unzipped copy.
 
-The FMU is `target/fmu/Fmi2Probe.fmu` (override with FMI2_PROBE_FMU). If it
-is missing, it is packaged here with `cargo run -- fmu package`, so the
-tests never run against nothing; `tests/python/run.sh` packages first anyway.
+The probe is a test fixture of the FMI layer, not a deliverable: it is
+packaged here, once per session, with `cargo run -- fmu package --model
+Fmi2Probe` into `target/fmi2-probe/Fmi2Probe.fmu` (cargo rebuilds it only
+when its sources changed). FMI2_PROBE_FMU names another file to test instead.
 """
 
 import os
@@ -17,13 +18,14 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 @pytest.fixture(scope="session")
 def probe_fmu() -> str:
-    path = pathlib.Path(os.environ.get("FMI2_PROBE_FMU", ROOT / "target" / "fmu" / "Fmi2Probe.fmu"))
-    if not path.is_file():
-        subprocess.run(
-            ["cargo", "run", "--quiet", "--", "fmu", "package", "--model", "Fmi2Probe", "--out", str(path.parent)],
-            cwd=ROOT,
-            check=True,
-        )
+    if "FMI2_PROBE_FMU" in os.environ:
+        return os.environ["FMI2_PROBE_FMU"]
+    path = ROOT / "target" / "fmi2-probe" / "Fmi2Probe.fmu"
+    subprocess.run(
+        ["cargo", "run", "--quiet", "--", "fmu", "package", "--model", "Fmi2Probe", "--out", str(path.parent)],
+        cwd=ROOT,
+        check=True,
+    )
     return str(path)
 
 

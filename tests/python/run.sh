@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Builds and packages the FMUs, creates the venv if needed, runs the pytest
-# suite of tests/python against target/fmu/*.fmu. Extra arguments go to pytest.
+# Builds and packages the two FMUs, creates the venv if needed, runs the pytest
+# suite of tests/python against target/fmu/*.fmu (the probe FMU of the FMI
+# layer's tests is packaged by conftest.py into target/fmi2-probe/). Extra
+# arguments go to pytest.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 cd "$root"

@@ -1,13 +1,18 @@
 //! The `auv-formation` command line: one subcommand per job (open-loop plant
 //! runs, closed-loop simulations, the paper's experiments, optimizer
-//! benchmarks, the random-scenario safety campaign). Each subcommand lives in its own file and only translates
-//! arguments into calls of the core.
+//! benchmarks, the random-scenario safety campaign, the FMUs' packaging),
+//! and the figures ([`plot`]). Each subcommand lives in its own file and only
+//! translates arguments into calls of the `auv_formation` library, which
+//! knows nothing of this crate: the C library and the FMU binaries carry no
+//! argument parser, progress bar or plotting.
+#![warn(missing_docs)]
 
 pub mod bench_optimizers;
 pub mod campaign;
 pub mod experiment;
 pub mod fmu;
 pub mod plant;
+pub mod plot;
 pub mod simulate;
 
 use clap::{Parser, Subcommand};
@@ -107,10 +112,10 @@ pub fn main() -> ExitCode {
 ///
 /// # Errors
 /// Whatever the command's core call returns.
-pub fn run(cli: Cli) -> crate::Result<()> {
+pub fn run(cli: Cli) -> auv_formation::Result<()> {
     match cli.command {
         Command::Check { scenario } => {
-            let s = crate::config::Scenario::load(&scenario)?;
+            let s = auv_formation::config::Scenario::load(&scenario)?;
             print!("{}", s.to_toml_string()?);
             eprintln!(
                 "{}: valid ({} vehicles, {} obstacles)",
@@ -134,21 +139,21 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         } => {
             let config = match optimizer_config {
                 Some(path) => {
-                    let text =
-                        std::fs::read_to_string(&path).map_err(|e| crate::Error::io(&path, e))?;
-                    toml::from_str(&text).map_err(|e| crate::Error::Parse {
+                    let text = std::fs::read_to_string(&path)
+                        .map_err(|e| auv_formation::Error::io(&path, e))?;
+                    toml::from_str(&text).map_err(|e| auv_formation::Error::Parse {
                         path: Some(path.clone()),
                         message: e.to_string(),
                     })?
                 }
-                None => crate::config::optimizer::OptimizerConfig::default(),
+                None => auv_formation::config::optimizer::OptimizerConfig::default(),
             };
             let algorithms = match algorithms {
                 Some(s) => s
                     .split(',')
                     .map(str::parse)
-                    .collect::<crate::Result<Vec<crate::optim::Algorithm>>>()?,
-                None => crate::optim::Algorithm::ALL.to_vec(),
+                    .collect::<auv_formation::Result<Vec<auv_formation::optim::Algorithm>>>()?,
+                None => auv_formation::optim::Algorithm::ALL.to_vec(),
             };
             let opts = bench_optimizers::BenchOptions {
                 runs,

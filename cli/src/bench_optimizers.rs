@@ -22,10 +22,10 @@
 //! ## References
 //! * Li, Sun, Wu, Zhang (2024), J. Mar. Sci. Eng. 12, 1698 — Table 7.
 
-use crate::config::optimizer::OptimizerConfig;
-use crate::optim::benchmarks::Problem;
-use crate::optim::{build, Algorithm, Limits, Objective};
-use crate::rng::{rng_from_seed, splitmix64};
+use auv_formation::config::optimizer::OptimizerConfig;
+use auv_formation::optim::benchmarks::Problem;
+use auv_formation::optim::{build, Algorithm, Limits, Objective};
+use auv_formation::rng::{rng_from_seed, splitmix64};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -61,32 +61,32 @@ impl Budget {
     /// Parse a comma-separated list of `paper` / `evals=N`.
     ///
     /// # Errors
-    /// [`crate::Error::InvalidInput`] for anything else.
-    pub fn parse_list(s: &str) -> crate::Result<Vec<Budget>> {
+    /// [`auv_formation::Error::InvalidInput`] for anything else.
+    pub fn parse_list(s: &str) -> auv_formation::Result<Vec<Budget>> {
         let mut v = Vec::new();
         for part in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
             if part == "paper" {
                 v.push(Budget::Paper);
             } else if let Some(n) = part.strip_prefix("evals=") {
                 let n: u64 = n.parse().map_err(|_| {
-                    crate::Error::input(
+                    auv_formation::Error::input(
                         "--budget",
                         format!("`{part}`: N must be a positive integer"),
                     )
                 })?;
                 if n == 0 {
-                    return Err(crate::Error::input("--budget", "evals=0 is empty"));
+                    return Err(auv_formation::Error::input("--budget", "evals=0 is empty"));
                 }
                 v.push(Budget::Evals(n));
             } else {
-                return Err(crate::Error::input(
+                return Err(auv_formation::Error::input(
                     "--budget",
                     format!("`{part}` (expected paper or evals=N)"),
                 ));
             }
         }
         if v.is_empty() {
-            return Err(crate::Error::input("--budget", "no budget given"));
+            return Err(auv_formation::Error::input("--budget", "no budget given"));
         }
         Ok(v)
     }
@@ -219,7 +219,7 @@ fn objective_ns(problem: &Problem, seed: u64) -> f64 {
     let pts = 256;
     let mut xs = vec![0.0; pts * d];
     for i in 0..pts {
-        crate::optim::common::uniform_point(&mut rng, &b, &mut xs[i * d..(i + 1) * d]);
+        auv_formation::optim::common::uniform_point(&mut rng, &b, &mut xs[i * d..(i + 1) * d]);
     }
     let mut best = f64::INFINITY;
     for _ in 0..5 {
@@ -241,34 +241,34 @@ fn objective_ns(problem: &Problem, seed: u64) -> f64 {
 ///
 /// # Errors
 /// Invalid options, optimizer construction, or file output.
-pub fn run(opts: &BenchOptions) -> crate::Result<Vec<Row>> {
+pub fn run(opts: &BenchOptions) -> auv_formation::Result<Vec<Row>> {
     if opts.runs == 0 {
-        return Err(crate::Error::input("--runs", "must be at least 1"));
+        return Err(auv_formation::Error::input("--runs", "must be at least 1"));
     }
     if opts.dim < 2 {
-        return Err(crate::Error::input("--dim", "must be at least 2"));
+        return Err(auv_formation::Error::input("--dim", "must be at least 2"));
     }
     if opts.with_peers && !cfg!(feature = "peers") {
-        return Err(crate::Error::input(
+        return Err(auv_formation::Error::input(
             "--with-peers",
             "this build has no peer optimizer: rebuild with `--features peers` (CMA-ES from the `cmaes` crate)",
         ));
     }
-    std::fs::create_dir_all(&opts.out).map_err(|e| crate::Error::io(&opts.out, e))?;
+    std::fs::create_dir_all(&opts.out).map_err(|e| auv_formation::Error::io(&opts.out, e))?;
     let mut problems = Problem::all(opts.dim);
     // Seeds follow a problem's place in the full table, so that a subset
     // (`--functions`) reproduces the same runs.
     let all_names: Vec<String> = problems.iter().map(Problem::name).collect();
     if let Some(f) = &opts.functions {
         if let Some(bad) = f.iter().find(|n| !all_names.contains(n)) {
-            return Err(crate::Error::input(
+            return Err(auv_formation::Error::input(
                 "--functions",
                 format!("unknown function `{bad}` (known: {})", all_names.join(", ")),
             ));
         }
         problems.retain(|p| f.iter().any(|n| *n == p.name()));
         if problems.is_empty() {
-            return Err(crate::Error::input(
+            return Err(auv_formation::Error::input(
                 "--functions",
                 "no known function selected",
             ));
@@ -306,7 +306,7 @@ pub fn run(opts: &BenchOptions) -> crate::Result<Vec<Row>> {
         let next = AtomicUsize::new(0);
         let results: Mutex<Vec<Option<JobOut>>> =
             Mutex::new((0..jobs.len()).map(|_| None).collect());
-        let first_err: Mutex<Option<crate::Error>> = Mutex::new(None);
+        let first_err: Mutex<Option<auv_formation::Error>> = Mutex::new(None);
         let wall = Instant::now();
         std::thread::scope(|s| {
             for _ in 0..threads {
@@ -391,7 +391,7 @@ pub fn run(opts: &BenchOptions) -> crate::Result<Vec<Row>> {
     write_runs_csv(&opts.out.join("runs.csv"), &runs)?;
     let md = format!("{}\n{timing}", markdown(&rows, &opts.budgets));
     std::fs::write(opts.out.join("table7.md"), &md)
-        .map_err(|e| crate::Error::io(opts.out.join("table7.md"), e))?;
+        .map_err(|e| auv_formation::Error::io(opts.out.join("table7.md"), e))?;
     println!("{md}");
     for (i, b) in opts.budgets.iter().enumerate() {
         let name = if i == 0 {
@@ -413,7 +413,7 @@ fn one_run(
     seed: u64,
     p: usize,
     r: usize,
-) -> crate::Result<JobOut> {
+) -> auv_formation::Result<JobOut> {
     let mut prob = problem.clone();
     let bounds = prob.bounds()?;
     let mut opt = build(alg, bounds, cfg)?;
@@ -454,14 +454,14 @@ fn peer_run(
     seed: u64,
     p: usize,
     r: usize,
-) -> crate::Result<JobOut> {
+) -> auv_formation::Result<JobOut> {
     let mut prob = problem.clone();
     let bounds = prob.bounds()?;
     let d = bounds.dim();
     let width = bounds.upper()[0] - bounds.lower()[0];
     let mut rng = rng_from_seed(run_seed(seed, p, r));
     let mut mean = vec![0.0; d];
-    crate::optim::common::uniform_point(&mut rng, &bounds, &mut mean);
+    auv_formation::optim::common::uniform_point(&mut rng, &bounds, &mut mean);
     let mut rec = Recorder {
         problem: &mut prob,
         best: f64::INFINITY,
@@ -501,7 +501,7 @@ fn peer_run(
         }
         let mut state = opts
             .build(f)
-            .map_err(|e| crate::Error::input("cmaes", format!("{e:?}")))?;
+            .map_err(|e| auv_formation::Error::input("cmaes", format!("{e:?}")))?;
         let _ = state.run();
         evals = state.function_evals() as u64;
     }
@@ -516,8 +516,8 @@ fn peer_run(
 }
 
 #[cfg(not(feature = "peers"))]
-fn peer_run(_: &Problem, _: Budget, _: u64, _: usize, _: usize) -> crate::Result<JobOut> {
-    Err(crate::Error::input(
+fn peer_run(_: &Problem, _: Budget, _: u64, _: usize, _: usize) -> auv_formation::Result<JobOut> {
+    Err(auv_formation::Error::input(
         "--with-peers",
         "this build has no peer optimizer: rebuild with `--features peers`",
     ))
@@ -581,7 +581,7 @@ fn aggregate(
     }
 }
 
-fn write_csv(path: &Path, rows: &[Row]) -> crate::Result<()> {
+fn write_csv(path: &Path, rows: &[Row]) -> auv_formation::Result<()> {
     write_records(
         path,
         &[
@@ -628,7 +628,7 @@ struct RunRecord {
     cpu_seconds: f64,
 }
 
-fn write_runs_csv(path: &Path, runs: &[RunRecord]) -> crate::Result<()> {
+fn write_runs_csv(path: &Path, runs: &[RunRecord]) -> auv_formation::Result<()> {
     write_records(
         path,
         &[
@@ -663,17 +663,17 @@ fn write_records<const N: usize>(
     path: &Path,
     header: &[&str; N],
     records: impl Iterator<Item = [String; N]>,
-) -> crate::Result<()> {
+) -> auv_formation::Result<()> {
     let mut w = csv::Writer::from_path(path).map_err(|e| csv_err(path, e))?;
     w.write_record(header).map_err(|e| csv_err(path, e))?;
     for r in records {
         w.write_record(&r).map_err(|e| csv_err(path, e))?;
     }
-    w.flush().map_err(|e| crate::Error::io(path, e))
+    w.flush().map_err(|e| auv_formation::Error::io(path, e))
 }
 
-fn csv_err(path: &Path, e: csv::Error) -> crate::Error {
-    crate::Error::io(path, std::io::Error::other(e.to_string()))
+fn csv_err(path: &Path, e: csv::Error) -> auv_formation::Error {
+    auv_formation::Error::io(path, std::io::Error::other(e.to_string()))
 }
 
 /// The paper's Table 7 (mean, best, worst) for an algorithm and function.
@@ -784,12 +784,10 @@ fn markdown(rows: &[Row], budgets: &[Budget]) -> String {
     s
 }
 
-static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
-
-fn plot(path: &Path, rows: &[&Row], label: &str) -> crate::Result<()> {
+fn plot(path: &Path, rows: &[&Row], label: &str) -> auv_formation::Result<()> {
     use plotters::prelude::*;
-    let perr = |e: String| crate::Error::io(path, std::io::Error::other(e));
-    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    let perr = |e: String| auv_formation::Error::io(path, std::io::Error::other(e));
+    crate::plot::init_font();
     let mut funcs: Vec<&str> = Vec::new();
     for r in rows {
         if !funcs.contains(&r.function.as_str()) {
@@ -878,7 +876,7 @@ mod tests {
     use super::run_seed;
 
     /// The run seeds as the bench derived them before its SplitMix64 copy
-    /// gave way to `crate::rng::splitmix64`.
+    /// gave way to `auv_formation::rng::splitmix64`.
     #[test]
     fn run_seed_known_values() {
         assert_eq!(run_seed(1, 0, 0), 0x5e41_ab08_7439_611e);

@@ -2,8 +2,8 @@
 //! documented columns, the plot is written, and the numbers do not depend on
 //! the thread count.
 
-use auv_formation::cli::bench_optimizers::{run, BenchOptions, Budget};
 use auv_formation::optim::Algorithm;
+use auv_formation_cli::bench_optimizers::{run, BenchOptions, Budget};
 
 fn opts(out: std::path::PathBuf, threads: usize) -> BenchOptions {
     BenchOptions {

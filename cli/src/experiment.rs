@@ -7,9 +7,9 @@
 //! (except Tc, which is a wall-time measurement).
 
 use super::simulate::{overrides, parse_world};
-use crate::config::Scenario;
-use crate::metrics::Summary;
-use crate::{Error, Result};
+use auv_formation::config::Scenario;
+use auv_formation::metrics::Summary;
+use auv_formation::{Error, Result};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
@@ -137,7 +137,7 @@ pub fn main(args: &ExperimentArgs) -> Result<()> {
                 let mut s = base.clone();
                 let r = overrides(Some(o), Some(w), Some(seed))
                     .and_then(|ov| ov.apply(&mut s))
-                    .and_then(|_| crate::sim::simulate(&s, world, false, &mut |_, _| {}))
+                    .and_then(|_| auv_formation::sim::simulate(&s, world, false, &mut |_, _| {}))
                     .map(|out| (out.summary, out.goal_danger_margin));
                 if let Ok(mut v) = results.lock() {
                     v.push((oi, wi, seed, r));

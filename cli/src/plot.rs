@@ -6,9 +6,9 @@
 //! Drawn with `plotters`' bitmap backend; the text uses the DejaVu Sans font
 //! embedded in the binary, so no system font is needed.
 
-use crate::geom::Sphere;
-use crate::sim::PeriodRecord;
-use crate::{Error, Result};
+use auv_formation::geom::Sphere;
+use auv_formation::sim::PeriodRecord;
+use auv_formation::{Error, Result};
 use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
@@ -16,9 +16,11 @@ use std::sync::Once;
 const FONT: &str = "sans-serif";
 static FONT_INIT: Once = Once::new();
 
-fn init_font() {
+/// Registers the embedded DejaVu Sans as plotters' `sans-serif` (once per
+/// process; every figure of the command uses it).
+pub(crate) fn init_font() {
     FONT_INIT.call_once(|| {
-        let bytes: &'static [u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+        let bytes: &'static [u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
         let _ = plotters::style::register_font(FONT, FontStyle::Normal, bytes);
     });
 }

@@ -1,9 +1,10 @@
 //! `auv-formation campaign`: the random-scenario safety campaign of
-//! [`crate::campaign`] — N feasible random worlds flown in parallel, written
-//! as `campaign.csv`, `summary.md`, `summary.json` and `failures/<id>.toml`.
+//! [`auv_formation::campaign`] — N feasible random worlds flown in parallel, written
+//! as `campaign.csv`, `summary.md`, `summary.json` and `failures/<id>.toml`,
+//! with a progress bar on stderr drawn from the campaign's progress reports.
 
-use crate::campaign::{self, CampaignOptions};
-use crate::{Error, Result};
+use auv_formation::campaign::{self, CampaignOptions};
+use auv_formation::{Error, Result};
 use std::path::PathBuf;
 
 /// Arguments of `campaign`.
@@ -27,7 +28,7 @@ pub struct CampaignArgs {
     #[arg(long)]
     pub duration: Option<f64>,
     /// Two vehicles closer than this collide, m (default: the hull length).
-    #[arg(long, default_value_t = crate::plant::model::LENGTH)]
+    #[arg(long, default_value_t = auv_formation::plant::model::LENGTH)]
     pub collision_distance: f64,
     /// Output directory.
     #[arg(long)]
@@ -68,9 +69,31 @@ pub fn main(args: &CampaignArgs) -> Result<()> {
         ));
     }
     opts.collision_distance = args.collision_distance;
-    opts.progress = !args.quiet;
     std::fs::create_dir_all(&args.out).map_err(|e| Error::io(&args.out, e))?;
-    let (_, summary) = campaign::run(&opts)?;
+    let bar = if args.quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        let b = indicatif::ProgressBar::new(0);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} scenarios {msg}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    };
+    let result = campaign::run_with_progress(&opts, &|p| {
+        if p.done == 0 {
+            bar.set_length(p.total as u64);
+            return;
+        }
+        bar.inc(1);
+        if p.failing > 0 {
+            bar.set_message(format!("({} failing)", p.failing));
+        }
+    });
+    bar.finish_and_clear();
+    let (_, summary) = result?;
     if !args.quiet {
         print!("{}", summary.markdown());
     }

@@ -2,9 +2,9 @@
 //! bounds, random streams are independent per element, and the same seed
 //! gives a bitwise-identical CSV while another seed does not.
 
-use auv_formation::cli::plant::run_plant;
 use auv_formation::config::{CurrentKind, ObstacleMotion, Scenario};
 use auv_formation::plant::Ocean;
+use auv_formation_cli::plant::run_plant;
 
 /// The paper's world without vehicles' influence (they do not affect it),
 /// one vehicle to keep the run cheap.

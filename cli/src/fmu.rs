@@ -1,5 +1,5 @@
 //! `auv-formation fmu …`: builds and packages the FMUs of
-//! [`crate::fmu::registry`], prints their `modelDescription.xml` or their
+//! [`auv_formation::fmu::registry`], prints their `modelDescription.xml` or their
 //! Markdown variable reference.
 //!
 //! `package` runs `cargo build --release -p <id>…` in the workspace, then
@@ -10,14 +10,20 @@
 //! same build gives the same archive.
 //!
 //! `systems` writes, beside the packaged FMUs, the files other co-simulation
-//! tools load (see [`crate::fmu::systems`] and `docs/integration.md`).
+//! tools load (see [`auv_formation::fmu::systems`] and `docs/integration.md`).
 
-use crate::fmu::FmuEntry;
-use crate::{Error, Result};
+use auv_formation::fmu::FmuEntry;
+use auv_formation::{Error, Result};
 use clap::Subcommand;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+/// The workspace root: the parent of this crate's source directory.
+pub fn workspace_root() -> PathBuf {
+    let cli = Path::new(env!("CARGO_MANIFEST_DIR"));
+    cli.parent().unwrap_or(cli).to_path_buf()
+}
 
 /// The `fmu` subcommands.
 #[derive(Debug, Subcommand)]
@@ -27,7 +33,8 @@ pub enum FmuCommand {
         /// Output directory.
         #[arg(long, default_value = "target/fmu")]
         out: PathBuf,
-        /// Only these model identifiers (default: every FMU).
+        /// Only these model identifiers (default: the plant and the
+        /// controller; the test fixture `Fmi2Probe` only when named).
         #[arg(long = "model")]
         models: Vec<String>,
         /// Package libraries already built in `target/<profile>` instead of building.
@@ -36,7 +43,7 @@ pub enum FmuCommand {
         /// Cargo profile to build and package (`release` or `dev`).
         #[arg(long, default_value = "release")]
         profile: String,
-        /// The workspace root (default: this crate's source directory).
+        /// The workspace root (default: the one this binary was built from).
         #[arg(long)]
         workspace: Option<PathBuf>,
     },
@@ -78,8 +85,12 @@ pub fn run(cmd: FmuCommand) -> Result<()> {
             profile,
             workspace,
         } => {
-            let root = workspace.unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")));
-            let entries = select(&models)?;
+            let root = workspace.unwrap_or_else(workspace_root);
+            let entries = if models.is_empty() {
+                auv_formation::fmu::deliverables()
+            } else {
+                select(&models)?
+            };
             let paths = package(&root, &out, &entries, &profile, !no_build)?;
             for p in paths {
                 println!("{}", p.display());
@@ -104,13 +115,15 @@ pub fn run(cmd: FmuCommand) -> Result<()> {
                     "must be a positive number of seconds",
                 ));
             }
-            for p in crate::fmu::systems::write_all(&out, step_size).map_err(Error::InvalidState)? {
+            for p in auv_formation::fmu::systems::write_all(&out, step_size)
+                .map_err(Error::InvalidState)?
+            {
                 println!("{}", p.display());
             }
             Ok(())
         }
         FmuCommand::List => {
-            for e in crate::fmu::registry() {
+            for e in auv_formation::fmu::registry() {
                 println!(
                     "{}\t{}",
                     e.model_identifier,
@@ -124,13 +137,13 @@ pub fn run(cmd: FmuCommand) -> Result<()> {
 
 fn select(models: &[String]) -> Result<Vec<FmuEntry>> {
     if models.is_empty() {
-        return Ok(crate::fmu::registry());
+        return Ok(auv_formation::fmu::registry());
     }
     models
         .iter()
         .map(|m| {
-            crate::fmu::find(m).ok_or_else(|| {
-                let known: Vec<_> = crate::fmu::registry()
+            auv_formation::fmu::find(m).ok_or_else(|| {
+                let known: Vec<_> = auv_formation::fmu::registry()
                     .iter()
                     .map(|e| e.model_identifier)
                     .collect();

@@ -1,14 +1,14 @@
 //! `auv-formation simulate`: one closed-loop run of the plant and the DMPC
 //! formation, writing `trajectory.csv`, `summary.json`, `summary.md` and the
 //! figures of [`crate::plot`]; with faults reported (see
-//! [`crate::control::fault`]), also `faults.csv`: one row per change of a
+//! [`auv_formation::control::fault`]), also `faults.csv`: one row per change of a
 //! vehicle's fault set.
 
-use crate::config::control::WindowMode;
-use crate::config::Scenario;
-use crate::metrics::Summary;
-use crate::sim::{Overrides, RunOutput, Window, WorldKind};
-use crate::{Error, Result};
+use auv_formation::config::control::WindowMode;
+use auv_formation::config::Scenario;
+use auv_formation::metrics::Summary;
+use auv_formation::sim::{Overrides, RunOutput, Window, WorldKind};
+use auv_formation::{Error, Result};
 use std::path::{Path, PathBuf};
 
 /// Arguments of `simulate`.
@@ -67,10 +67,10 @@ pub fn overrides(
 /// progress bar.
 ///
 /// # Errors
-/// As [`crate::sim::simulate`].
+/// As [`auv_formation::sim::simulate`].
 pub fn simulate(s: &Scenario, world: WorldKind, record: bool, progress: bool) -> Result<RunOutput> {
     if !progress {
-        return crate::sim::simulate(s, world, record, &mut |_, _| {});
+        return auv_formation::sim::simulate(s, world, record, &mut |_, _| {});
     }
     let bar = indicatif::ProgressBar::new(s.control_steps() as u64);
     bar.set_style(
@@ -79,7 +79,7 @@ pub fn simulate(s: &Scenario, world: WorldKind, record: bool, progress: bool) ->
         )
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
-    let out = crate::sim::simulate(s, world, record, &mut |k, n| {
+    let out = auv_formation::sim::simulate(s, world, record, &mut |k, n| {
         bar.set_length(n as u64);
         bar.set_position(k as u64);
     });

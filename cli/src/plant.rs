@@ -3,9 +3,9 @@
 //! `DIR/plant.csv`, one row per vehicle per output instant. The columns are
 //! documented in `docs/plant.md`.
 
-use crate::config::Scenario;
-use crate::plant::{Contact, Ocean};
-use crate::{Error, Result};
+use auv_formation::config::Scenario;
+use auv_formation::plant::{Contact, Ocean};
+use auv_formation::{Error, Result};
 use std::path::{Path, PathBuf};
 
 /// Arguments of the `plant` subcommand.
