@@ -24,7 +24,9 @@
 //! ```
 //! use auv_formation::fmi2::*;
 //!
-//! #[derive(serde::Serialize, serde::Deserialize)]
+//! // the serde the layer was built with (re-exported as `fmi2::serde`)
+//! #[derive(auv_formation::fmi2::serde::Serialize, auv_formation::fmi2::serde::Deserialize)]
+//! #[serde(crate = "auv_formation::fmi2::serde")]
 //! pub struct Tank { level: f64, inflow: f64, area: f64 }
 //!
 //! impl Fmi2Model for Tank {
@@ -105,6 +107,12 @@ pub mod types;
 pub mod units;
 pub mod uri;
 pub mod xml;
+
+/// The serde this layer serializes FMU states with ([`encode_state`],
+/// [`decode_state`]): derive a model's state with it
+/// (`#[serde(crate = "auv_formation::fmi2::serde")]`) so the two always
+/// match.
+pub use serde;
 
 pub use instance::{Instance, LogSink};
 pub use model::{
