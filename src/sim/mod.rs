@@ -6,7 +6,7 @@
 //!   ([`Controller`]: observe, share, broadcast with the scenario's losses,
 //!   solve, record the tracking metrics of Section 5.3 and every solve's Tc)
 //!   and the plant's ([`substeps`], [`SafetyProbe`], [`GoalHold`]);
-//! * [`run`] — both halves in one process, period by period ([`Run`],
+//! * [`run`](mod@run) — both halves in one process, period by period ([`Run`],
 //!   [`simulate`]);
 //! * [`world`] — what a run flies in ([`World`]: the plant [`OceanWorld`] or
 //!   the ideal [`IdealWorld`], chosen by [`WorldKind`]);
